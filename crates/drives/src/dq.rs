@@ -1,0 +1,185 @@
+//! The fifth-order induction-machine model in the stationary (αβ) frame, MODEL.md "Drive
+//! models", 2.: four flux linkages are the states; the shaft speed `omega` is an input.
+//!
+//! Amplitude-invariant αβ quantities: a balanced phase current of amplitude `Î` is a vector of
+//! length `Î`, so powers and moments carry the factor 3/2.
+//!
+//! `dψ_s/dt = v_s − R_s·i_s`, `dψ_r/dt = −R_r·i_r + j·p·omega·ψ_r`,
+//! `ψ_s = L_s·i_s + L_m·i_r`, `ψ_r = L_m·i_s + L_r·i_r`, `M = (3/2)·p·(ψ_s × i_s)`.
+
+use crate::rk4::rk4_step;
+use crate::{Machine, Mains, ParamError, Phase, Program};
+
+/// Index of `ψ_sα`, stator flux linkage, α component, in the state, V·s.
+pub const PSI_S_ALPHA: usize = 0;
+/// Index of `ψ_sβ`, stator flux linkage, β component, V·s.
+pub const PSI_S_BETA: usize = 1;
+/// Index of `ψ_rα`, rotor flux linkage referred to the stator, α component, V·s.
+pub const PSI_R_ALPHA: usize = 2;
+/// Index of `ψ_rβ`, rotor flux linkage referred to the stator, β component, V·s.
+pub const PSI_R_BETA: usize = 3;
+
+/// Sub-steps satisfy `h·(R_s/(σL_s) + R_r/(σL_r) + omega_e + p·|omega|) ≤ SUB_STEP_SCALE`:
+/// the sum bounds the electrical eigenvalues' modulus (README, "Sub-steps"); RK4 is stable to
+/// about 2.8 there, and 0.3 keeps the error of the 50 Hz steady state below 1e-4.
+pub const SUB_STEP_SCALE: f64 = 0.3;
+
+/// The outputs of the drive at one instant.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    /// `M`: electromagnetic moment on the shaft, N·m.
+    pub m: f64,
+    /// `I_s = |i_s|/√2`: stator current, A rms (of a balanced phase current; during DC
+    /// injection the line current is `√2·I_s`).
+    pub i_s: f64,
+    /// `P_el = (3/2)·v_s·i_s`: electrical power drawn from the supply, W.
+    pub p_el: f64,
+}
+
+/// The dq induction motor: constants, supply, program and the four flux linkages.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InductionMotor {
+    machine: Machine,
+    mains: Mains,
+    program: Program,
+    psi: [f64; 4],
+}
+
+impl InductionMotor {
+    /// A de-energised motor (all fluxes zero) after checking every parameter.
+    pub fn new(machine: Machine, mains: Mains, program: Program) -> Result<Self, ParamError> {
+        machine.validate()?;
+        mains.validate()?;
+        program.validate()?;
+        Ok(InductionMotor { machine, mains, program, psi: [0.0; 4] })
+    }
+
+    /// The machine constants.
+    pub fn machine(&self) -> &Machine {
+        &self.machine
+    }
+
+    /// The mains.
+    pub fn mains(&self) -> &Mains {
+        &self.mains
+    }
+
+    /// The supply program.
+    pub fn program(&self) -> &Program {
+        &self.program
+    }
+
+    /// The state `[ψ_sα, ψ_sβ, ψ_rα, ψ_rβ]`, V·s (an FMU snapshot).
+    pub fn state(&self) -> [f64; 4] {
+        self.psi
+    }
+
+    /// Restores a state taken by [`state`](Self::state).
+    pub fn set_state(&mut self, psi: [f64; 4]) {
+        self.psi = psi;
+    }
+
+    /// `(i_s, i_r)` from the fluxes: the inverse of the inductance matrix, A.
+    pub fn currents(&self, x: &[f64; 4]) -> ([f64; 2], [f64; 2]) {
+        let m = &self.machine;
+        let d = m.det();
+        let i = |own: f64, own_l: f64, other: f64| (own_l * own - m.l_m * other) / d;
+        (
+            [i(x[PSI_S_ALPHA], m.l_r(), x[PSI_R_ALPHA]), i(x[PSI_S_BETA], m.l_r(), x[PSI_R_BETA])],
+            [i(x[PSI_R_ALPHA], m.l_s(), x[PSI_S_ALPHA]), i(x[PSI_R_BETA], m.l_s(), x[PSI_S_BETA])],
+        )
+    }
+
+    /// The stator voltage vector for `phase`, or `None` when the stator is disconnected, V.
+    pub fn stator_voltage(&self, phase: Phase) -> Option<[f64; 2]> {
+        match phase {
+            Phase::Off => None,
+            Phase::Ac { amplitude, electrical_time, .. } => {
+                let theta = self.mains.sense.sign() * self.mains.omega_e() * electrical_time;
+                let v = amplitude * self.mains.v_hat();
+                Some([v * theta.cos(), v * theta.sin()])
+            }
+            // Terminal a against b and c joined: v_a = (2/3)·U_dc, v_b = v_c = −U_dc/3.
+            Phase::Dc { u_dc } => Some([2.0 / 3.0 * u_dc, 0.0]),
+        }
+    }
+
+    /// `dx/dt` at time `t`, state `x` and shaft speed `omega` (rad/s), written into `out`.
+    pub fn derivatives(&self, t: f64, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
+        self.rates(self.program.phase(t), x, omega, out);
+    }
+
+    /// `dx/dt` under `phase`.
+    pub(crate) fn rates(&self, phase: Phase, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
+        let m = &self.machine;
+        let omega_r = m.pole_pairs() * omega;
+        let v_s = self.stator_voltage(phase);
+        let (i_s, i_r) = match v_s {
+            Some(_) => self.currents(x),
+            // Open stator: i_s = 0, so i_r = ψ_r/L_r and ψ_s follows ψ_s = (L_m/L_r)·ψ_r.
+            None => ([0.0; 2], [x[PSI_R_ALPHA] / m.l_r(), x[PSI_R_BETA] / m.l_r()]),
+        };
+        out[PSI_R_ALPHA] = -m.r_r * i_r[0] - omega_r * x[PSI_R_BETA];
+        out[PSI_R_BETA] = -m.r_r * i_r[1] + omega_r * x[PSI_R_ALPHA];
+        match v_s {
+            Some(v) => {
+                out[PSI_S_ALPHA] = v[0] - m.r_s * i_s[0];
+                out[PSI_S_BETA] = v[1] - m.r_s * i_s[1];
+            }
+            None => {
+                let k = m.l_m / m.l_r();
+                out[PSI_S_ALPHA] = k * out[PSI_R_ALPHA];
+                out[PSI_S_BETA] = k * out[PSI_R_BETA];
+            }
+        }
+    }
+
+    /// `M = (3/2)·p·(ψ_sα·i_sβ − ψ_sβ·i_sα)` of state `x`, N·m.
+    pub fn moment(&self, x: &[f64; 4]) -> f64 {
+        let (i_s, _) = self.currents(x);
+        1.5 * self.machine.pole_pairs() * (x[PSI_S_ALPHA] * i_s[1] - x[PSI_S_BETA] * i_s[0])
+    }
+
+    /// Moment, current and electrical power of the present state at time `t`.
+    pub fn outputs(&self, t: f64) -> Outputs {
+        let Some(v) = self.stator_voltage(self.program.phase(t)) else {
+            return Outputs::default();
+        };
+        let (i_s, _) = self.currents(&self.psi);
+        Outputs {
+            m: self.moment(&self.psi),
+            i_s: i_s[0].hypot(i_s[1]) / std::f64::consts::SQRT_2,
+            p_el: 1.5 * (v[0] * i_s[0] + v[1] * i_s[1]),
+        }
+    }
+
+    /// The longest sub-step at shaft speed `omega`, s (see [`SUB_STEP_SCALE`]).
+    pub fn max_sub_step(&self, omega: f64) -> f64 {
+        let m = &self.machine;
+        SUB_STEP_SCALE / (m.electrical_rate() + self.mains.omega_e() + m.pole_pairs() * omega.abs())
+    }
+
+    /// Advances the fluxes from `t` by `h` while the shaft speed goes linearly from
+    /// `omega_start` to `omega_end` (equal values hold it). RK4 sub-steps no longer than
+    /// [`max_sub_step`](Self::max_sub_step), ending at every switching instant of the program.
+    pub fn advance(&mut self, t: f64, h: f64, omega_start: f64, omega_end: f64) {
+        let omega_at = |tau: f64| omega_start + (omega_end - omega_start) * ((tau - t) / h);
+        let max_step = self.max_sub_step(omega_start.abs().max(omega_end.abs()));
+        let mut psi = self.psi;
+        self.program.sub_steps(t, h, max_step, |t0, dt, from| {
+            let phase = |tau| self.program.phase_in_segment(tau, from);
+            if phase(t0) == Phase::Off {
+                self.open_stator(&mut psi);
+            }
+            rk4_step(|tau, x, dx| self.rates(phase(tau), x, omega_at(tau), dx), t0, dt, &mut psi);
+        });
+        self.psi = psi;
+    }
+
+    /// Puts the state on the open-stator manifold `i_s = 0` (the instant of disconnection).
+    pub(crate) fn open_stator(&self, psi: &mut [f64; 4]) {
+        let k = self.machine.l_m / self.machine.l_r();
+        psi[PSI_S_ALPHA] = k * psi[PSI_R_ALPHA];
+        psi[PSI_S_BETA] = k * psi[PSI_R_BETA];
+    }
+}

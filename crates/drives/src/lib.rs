@@ -1,0 +1,73 @@
+#![doc = include_str!("../README.md")]
+#![forbid(unsafe_code)]
+
+pub mod dq;
+pub mod kloss;
+pub mod machine;
+pub mod rk4;
+pub mod run_up;
+pub mod steady;
+pub mod supply;
+
+pub use dq::{InductionMotor, Outputs};
+pub use kloss::{kloss_moment, Kloss};
+pub use machine::{Catalogue, Machine};
+pub use run_up::RunUp;
+pub use steady::BrakeCurve;
+pub use supply::{DcBraking, Mains, Phase, Program, Start};
+
+use std::fmt;
+
+/// Drive sense: the sign of the synchronous speed, of the driving moment and of the run-up speed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Sense {
+    /// `omega_s > 0`: the drive turns `phi` increasing.
+    Positive,
+    /// `omega_s < 0`: the drive turns `phi` decreasing (MODEL.md's default).
+    #[default]
+    Negative,
+}
+
+impl Sense {
+    /// `+1` or `−1`.
+    pub fn sign(self) -> f64 {
+        match self {
+            Sense::Positive => 1.0,
+            Sense::Negative => -1.0,
+        }
+    }
+
+    /// The other sense.
+    pub fn reversed(self) -> Self {
+        match self {
+            Sense::Positive => Sense::Negative,
+            Sense::Negative => Sense::Positive,
+        }
+    }
+}
+
+/// A parameter that cannot describe a drive: its name, value and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub reason: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+/// Checks that each named value is finite and positive; the first offender is named.
+pub(crate) fn require_positive(values: &[(&'static str, f64)]) -> Result<(), ParamError> {
+    for &(name, value) in values {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(ParamError { name, value, reason: "must be finite and positive" });
+        }
+    }
+    Ok(())
+}

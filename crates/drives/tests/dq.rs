@@ -1,0 +1,223 @@
+//! Physics of the dq model: its steady states against the equivalent circuit, the data sheet,
+//! the drive sense, switch-off, DC braking and the run-up with the rotor's inertia.
+
+use drives::dq::{PSI_R_ALPHA, PSI_R_BETA};
+use drives::{
+    steady, BrakeCurve, Catalogue, DcBraking, InductionMotor, Kloss, Machine, Mains, Program, RunUp, Sense, Start,
+};
+
+const H: f64 = 1e-3;
+
+fn motor(mains: Mains, program: Program) -> InductionMotor {
+    InductionMotor::new(Machine::default(), mains, program).unwrap()
+}
+
+/// Runs the motor at the held speed `omega` for `t_end` and returns the mean moment over the
+/// last 0.1 s and its largest deviation from that mean.
+fn settle(motor: &mut InductionMotor, omega: f64, t_end: f64) -> (f64, f64) {
+    let n = (t_end / H).round() as usize;
+    let tail = (0.1 / H) as usize;
+    let mut moments = Vec::with_capacity(tail);
+    for k in 0..n {
+        let t = k as f64 * H;
+        motor.advance(t, H, omega, omega);
+        if k >= n - tail {
+            moments.push(motor.outputs(t + H).m);
+        }
+    }
+    let mean = moments.iter().sum::<f64>() / tail as f64;
+    let ripple = moments.iter().map(|m| (m - mean).abs()).fold(0.0, f64::max);
+    (mean, ripple)
+}
+
+#[test]
+fn steady_moment_at_a_held_speed_lies_on_the_static_curve() {
+    let (machine, mains) = (Machine::default(), Mains::default());
+    let (s_k, _) = steady::breakdown(&machine, &mains);
+    let omega_s = steady::omega_s(&machine, &mains);
+    for s in [0.02, 0.047, 0.1, s_k, 0.5, 1.0] {
+        let mut m = motor(mains, Program::default());
+        let (mean, ripple) = settle(&mut m, omega_s * (1.0 - s), 2.0);
+        let expected = steady::moment(&machine, &mains, s);
+        assert!((mean / expected - 1.0).abs() < 0.02, "s = {s}: dq {mean}, circuit {expected}");
+        assert!(ripple < 0.01 * expected.abs(), "s = {s}: not settled, ripple {ripple}");
+        // The current settles on the circuit's too.
+        let i = m.outputs(2.0).i_s;
+        let i_expected = steady::current(&machine, &mains, s);
+        assert!((i / i_expected - 1.0).abs() < 0.02, "s = {s}: I {i}, circuit {i_expected}");
+    }
+}
+
+#[test]
+fn no_moment_at_synchronous_speed() {
+    let (machine, mains) = (Machine::default(), Mains::default());
+    let mut m = motor(mains, Program::default());
+    let (mean, _) = settle(&mut m, steady::omega_s(&machine, &mains), 2.0);
+    let (_, m_k) = steady::breakdown(&machine, &mains);
+    assert!(mean.abs() < 1e-3 * m_k.abs(), "M(omega_s) = {mean}");
+    // Only the magnetising power flows: P_el = 3·I²·R_s.
+    let out = m.outputs(2.0);
+    assert!((out.p_el / (3.0 * out.i_s * out.i_s * machine.r_s) - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn breakdown_moment_matches_the_data_sheet() {
+    let (machine, mains, cat) = (Machine::default(), Mains::default(), Catalogue::four_a_112ma6());
+    let (s_k, m_k) = steady::breakdown(&machine, &mains);
+    let sheet = cat.breakdown_ratio * cat.m_n();
+    assert!((m_k.abs() / sheet - 1.0).abs() < 0.10, "M_k = {m_k}, data sheet {sheet}");
+    // Close to the Kloss defaults of MODEL.md.
+    let kloss = Kloss::default();
+    assert!((m_k.abs() / kloss.m_k - 1.0).abs() < 0.12 && (s_k / kloss.s_k - 1.0).abs() < 0.2);
+}
+
+/// A single cage with constant constants has no current displacement in the rotor bars, so its
+/// starting moment and current are those of the running rotor's resistance: about half the
+/// data sheet's. The constants favour the running region and the breakdown point (README); this
+/// test pins the known shortfall, and that the starting moment is the Kloss default's.
+#[test]
+fn starting_moment_is_the_single_cage_value_not_the_data_sheet_value() {
+    let (machine, mains, cat) = (Machine::default(), Mains::default(), Catalogue::four_a_112ma6());
+    let m_start = steady::moment(&machine, &mains, 1.0).abs();
+    let ratio = m_start / (cat.start_ratio * cat.m_n());
+    assert!((0.45..0.6).contains(&ratio), "M_start = {m_start} ({ratio} of the data sheet)");
+    let kloss_start = Kloss::default().moment(0.0).abs();
+    assert!((m_start / kloss_start - 1.0).abs() < 0.10, "Kloss {kloss_start}");
+}
+
+#[test]
+fn the_sense_mirrors_states_and_outputs() {
+    let program = Program::direct_on_line(0.0, 0.2);
+    let neg = Mains { sense: Sense::Negative, ..Mains::default() };
+    let pos = Mains { sense: Sense::Positive, ..Mains::default() };
+    let (mut a, mut b) = (motor(neg, program), motor(pos, program));
+    for k in 0..300 {
+        let t = k as f64 * H;
+        let omega = -40.0 - 100.0 * t;
+        a.advance(t, H, omega, omega - 0.1);
+        b.advance(t, H, -omega, -omega + 0.1);
+        let (x, y) = (a.state(), b.state());
+        for i in 0..4 {
+            let mirrored = if i % 2 == 0 { y[i] } else { -y[i] };
+            assert!((x[i] - mirrored).abs() < 1e-9 * (1.0 + x[i].abs()), "t = {t}, state {i}");
+        }
+        let (oa, ob) = (a.outputs(t + H), b.outputs(t + H));
+        assert!((oa.m + ob.m).abs() < 1e-9 * (1.0 + oa.m.abs()));
+        assert!((oa.i_s - ob.i_s).abs() < 1e-9 * (1.0 + oa.i_s) && (oa.p_el - ob.p_el).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn after_switch_off_no_current_and_the_rotor_flux_decays_with_t_r() {
+    let machine = Machine::default();
+    let mut m = motor(Mains::default(), Program::direct_on_line(0.0, 1.0));
+    let omega = -100.0;
+    for k in 0..1000 {
+        m.advance(k as f64 * H, H, omega, omega);
+    }
+    let flux = |m: &InductionMotor| m.state()[PSI_R_ALPHA].hypot(m.state()[PSI_R_BETA]);
+    let before = flux(&m);
+    for k in 1000..1100 {
+        m.advance(k as f64 * H, H, omega, omega);
+        assert_eq!(m.outputs((k + 1) as f64 * H), Default::default());
+    }
+    let t_r = machine.l_r() / machine.r_r;
+    let decay = flux(&m) / before;
+    assert!((decay / (-0.1 / t_r).exp() - 1.0).abs() < 1e-3, "decay {decay}, T_r = {t_r}");
+}
+
+#[test]
+fn dc_braking_moment_lies_on_the_braking_curve() {
+    let u_dc = 40.0;
+    let program = Program {
+        t_on: 0.0,
+        t_off: 0.0,
+        start: Start::DirectOnLine,
+        braking: Some(DcBraking { u_dc, duration: 10.0 }),
+    };
+    let curve = BrakeCurve::dc_injection(&Machine::default(), u_dc);
+    for omega in [-60.0, -curve.omega_b, -1.0, 2.0 * curve.omega_b] {
+        let mut m = motor(Mains::default(), program);
+        let (mean, _) = settle(&mut m, omega, 2.0);
+        let expected = curve.moment(omega);
+        assert!((mean / expected - 1.0).abs() < 0.02, "omega {omega}: dq {mean}, curve {expected}");
+    }
+}
+
+#[test]
+fn results_do_not_depend_on_the_communication_step() {
+    let run = |h: f64| {
+        let mut m = motor(Mains::default(), Program::direct_on_line(0.01, 0.15));
+        let n = (0.2 / h).round() as usize;
+        for k in 0..n {
+            let t = k as f64 * h;
+            m.advance(t, h, -300.0 * t, -300.0 * (t + h));
+        }
+        m.state()
+    };
+    let (coarse, fine) = (run(2e-3), run(2e-4));
+    for i in 0..4 {
+        assert!((coarse[i] - fine[i]).abs() < 1e-5, "state {i}: {} vs {}", coarse[i], fine[i]);
+    }
+}
+
+/// The operating point of a fan-like load `M_n·(omega/omega_s)²` on the static curve.
+fn static_operating_slip(machine: &Machine, mains: &Mains, m_n: f64) -> f64 {
+    let excess = |s: f64| steady::moment(machine, mains, s).abs() - m_n * (1.0 - s).powi(2);
+    let (mut lo, mut hi) = (1e-6, 0.2);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if excess(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
+
+fn run_up(program: Program, t_end: f64, load_moment: f64) -> (RunUp, f64) {
+    let machine = Machine::default();
+    let omega_s = steady::omega_s(&machine, &Mains::default());
+    let mut r = RunUp::new(motor(Mains::default(), program), machine.j_r);
+    let fan = move |omega: f64| -load_moment * omega * omega.abs() / (omega_s * omega_s);
+    let mut peak_current: f64 = 0.0;
+    for k in 0..(t_end / H).round() as usize {
+        let t = k as f64 * H;
+        r.advance(t, H, fan);
+        peak_current = peak_current.max(r.outputs(t + H).i_s);
+    }
+    (r, peak_current)
+}
+
+#[test]
+fn direct_on_line_run_up_settles_on_the_static_operating_point() {
+    let (machine, mains, cat) = (Machine::default(), Mains::default(), Catalogue::four_a_112ma6());
+    let omega_s = steady::omega_s(&machine, &mains);
+    let (r, _) = run_up(Program::default(), 1.5, cat.m_n());
+    let slip = (omega_s - r.omega()) / omega_s;
+    let expected = static_operating_slip(&machine, &mains, cat.m_n());
+    assert!(r.omega() < 0.0, "runs in the negative sense");
+    assert!((slip / expected - 1.0).abs() < 0.02, "slip {slip}, static {expected}");
+}
+
+#[test]
+fn a_frequency_ramp_limits_the_current_and_reaches_the_same_speed() {
+    let cat = Catalogue::four_a_112ma6();
+    let ramp = Program { start: Start::Ramp { t_ramp: 1.0, boost: 0.03 }, ..Program::default() };
+    let (dol, dol_peak) = run_up(Program::default(), 2.0, cat.m_n());
+    let (soft, soft_peak) = run_up(ramp, 2.0, cat.m_n());
+    assert!(soft_peak < 0.5 * dol_peak, "peak current: ramp {soft_peak}, direct {dol_peak}");
+    assert!((soft.omega() / dol.omega() - 1.0).abs() < 1e-3);
+}
+
+#[test]
+fn dc_braking_stops_faster_than_coasting() {
+    let braked = Program { braking: Some(DcBraking::default()), ..Program::direct_on_line(0.0, 0.3) };
+    let light = 0.5; // N·m of fan load: the rotor alone would coast for a long time.
+    let (coasting, _) = run_up(Program::direct_on_line(0.0, 0.3), 1.3, light);
+    let (stopped, _) = run_up(braked, 1.3, light);
+    // One second of DC injection holds the rotor at standstill; free, it still turns fast.
+    assert!(stopped.omega().abs() < 1e-3, "braked: {} rad/s", stopped.omega());
+    assert!(coasting.omega().abs() > 50.0, "coasting: {} rad/s", coasting.omega());
+}

@@ -1,0 +1,61 @@
+//! Body and vibrator: paper eq. 2a–2f with the interaction forces `P_x`, `P_y` eliminated
+//! (MODEL.md, "Body and vibrator"), in the form `A·qdd = b` for `qdd = (xdd, ydd, alphadd, phidd)`.
+
+use nalgebra::{Matrix4, Vector4};
+
+use crate::model::Model;
+
+/// The symmetric mass matrix `A(phi)`.
+pub fn mass_matrix(m: &Model, phi: f64) -> Matrix4<f64> {
+    let p = &m.p;
+    let (s, c) = phi.sin_cos();
+    let mt = p.m_o + p.m_n;
+    let (mne_s, mne_c) = (p.m_n * p.e * s, p.m_n * p.e * c);
+    let mnh = p.m_n * p.h_o;
+    Matrix4::new(
+        mt, 0.0, mnh, mne_s, //
+        0.0, mt, 0.0, mne_c, //
+        mnh, 0.0, p.j_co + mnh * p.h_o, p.h_o * mne_s, //
+        mne_s, mne_c, p.h_o * mne_s, p.j_cn + p.m_n * p.e * p.e,
+    )
+}
+
+/// Generalized forces on the body from everything but the feed.
+pub struct BodyLoads {
+    /// `S1x + S2x`, `S1y + S2y`, and the ropes' moment `h·(S1x + S2x) + a·(S1y − S2y)`.
+    pub rope: [f64; 3],
+    /// `M_o`: bearing resistance (eq. 2g).
+    pub m_o: f64,
+    /// `M`: drive moment.
+    pub m: f64,
+    /// `Q_x`, `Q_y`: feeding and discharge forces.
+    pub q_x: f64,
+    pub q_y: f64,
+}
+
+/// The vector `b` without the feed's forces (those enter through the sieve's Jacobians).
+pub fn b_vector(m: &Model, phi: f64, phid: f64, loads: &BodyLoads) -> Vector4<f64> {
+    let p = &m.p;
+    let (s, c) = phi.sin_cos();
+    let mt = p.m_o + p.m_n;
+    let centrifugal = p.m_n * p.e * phid * phid;
+    let gx = p.g * m.sin_beta;
+    Vector4::new(
+        mt * gx - centrifugal * c + loads.rope[0] + loads.q_x,
+        -mt * p.g * m.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
+        p.h_o * (p.m_n * gx - centrifugal * c) + loads.m_o + loads.rope[2],
+        loads.m - loads.m_o - p.m_n * p.g * p.e * (phi + p.beta).cos(),
+    )
+}
+
+/// `P_x`, `P_y`: the vibrator's interaction force on the body, recovered from eq. 2d, 2e.
+pub fn interaction_force(m: &Model, phi: f64, phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
+    let p = &m.p;
+    let (s, c) = phi.sin_cos();
+    let e = p.e;
+    [
+        p.m_n * p.g * m.sin_beta
+            - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
+        -p.m_n * p.g * m.cos_beta - p.m_n * (qdd[1] + qdd[3] * e * c - phid * phid * e * s),
+    ]
+}

@@ -1,0 +1,42 @@
+//! Mechanical energy of the machine: kinetic, gravity, ropes and contact springs.
+
+use nalgebra::Vector4;
+
+use crate::body::mass_matrix;
+use crate::model::Model;
+use crate::ropes;
+use crate::state::*;
+
+/// Total mechanical energy, J, up to a constant.
+pub fn mechanical(m: &Model, y: &State) -> f64 {
+    let p = &m.p;
+    let (sb, cb) = (m.sin_beta, m.cos_beta);
+    let qd = Vector4::new(y[X + RATE], y[Y + RATE], y[ALPHA + RATE], y[PHI + RATE]);
+    let mut kinetic = 0.5 * qd.dot(&(mass_matrix(m, y[PHI]) * qd));
+    let height = |x: f64, yn: f64| yn * cb - x * sb;
+    let (x_n, y_n) = (y[X] + y[ALPHA] * p.h_o - p.e * y[PHI].cos(), y[Y] + p.e * y[PHI].sin());
+    let mut gravity = p.g * (p.m_o * height(y[X], y[Y]) + p.m_n * height(x_n, y_n));
+    for i in 0..LAYERS {
+        kinetic += 0.5 * m.m_layer * y[xd_layer(i)].powi(2);
+        for j in 0..COLUMNS {
+            kinetic += 0.5 * m.m_elem * y[yd_elem(i, j)].powi(2);
+            gravity += p.g * m.m_elem * height(y[x_layer(i)], y[y_elem(i, j)]);
+        }
+    }
+    let rk = ropes::kinematics(m, [y[X], y[Y], y[ALPHA]], [0.0; 3]);
+    let ropes_energy: f64 = rk.f.iter().map(|&f| ropes::potential(m, f)).sum();
+    let mut contacts = 0.0;
+    for j in 0..COLUMNS {
+        for c in 0..LAYERS {
+            let below = if c == 0 { y[Y] + m.lever[j] * y[ALPHA] } else { y[y_elem(c - 1, j)] };
+            let d = (below - y[y_elem(c, j)]).max(0.0);
+            contacts += 0.5 * m.contact_stiffness(c) * d * d;
+        }
+    }
+    kinetic + gravity + ropes_energy + contacts
+}
+
+/// Energy put in minus energy dissipated so far: the mechanical energy must change by this.
+pub fn net_input(y: &State) -> f64 {
+    y[W_DRIVE] - y[D_BEARING] - y[D_ROPE] - y[D_IMPACT] - y[D_FRICTION]
+}

@@ -1,0 +1,234 @@
+//! Dormand–Prince 5(4) with event location (INTEGRATOR.md): modes held within a step; the
+//! switching functions are checked at the step's interior stages and its end; the earliest
+//! crossing is located on the dense output, the step is cut there and the modes switched.
+
+use super::{all_finite, first_hit, Failure, Hybrid, Stats};
+
+const C: [f64; 7] = [0.0, 0.2, 0.3, 0.8, 8.0 / 9.0, 1.0, 1.0];
+const A: [[f64; 6]; 7] = [
+    [0.0; 6],
+    [0.2, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [3.0 / 40.0, 9.0 / 40.0, 0.0, 0.0, 0.0, 0.0],
+    [44.0 / 45.0, -56.0 / 15.0, 32.0 / 9.0, 0.0, 0.0, 0.0],
+    [19372.0 / 6561.0, -25360.0 / 2187.0, 64448.0 / 6561.0, -212.0 / 729.0, 0.0, 0.0],
+    [9017.0 / 3168.0, -355.0 / 33.0, 46732.0 / 5247.0, 49.0 / 176.0, -5103.0 / 18656.0, 0.0],
+    [35.0 / 384.0, 0.0, 500.0 / 1113.0, 125.0 / 192.0, -2187.0 / 6784.0, 11.0 / 84.0],
+];
+/// Difference of the 5th- and 4th-order weights: the local error estimate.
+const E: [f64; 7] = [
+    71.0 / 57600.0,
+    0.0,
+    -71.0 / 16695.0,
+    71.0 / 1920.0,
+    -17253.0 / 339200.0,
+    22.0 / 525.0,
+    -1.0 / 40.0,
+];
+/// Weights of the 4th-order continuous extension.
+const D: [f64; 7] = [
+    -12715105075.0 / 11282082432.0,
+    0.0,
+    87487479700.0 / 32700410799.0,
+    -10690763975.0 / 1880347072.0,
+    701980252875.0 / 199316789632.0,
+    -1453857185.0 / 822651844.0,
+    69997945.0 / 29380423.0,
+];
+/// The stages whose switching functions are checked, in time order: c = 0.2, 0.3, 0.8, 8/9, 1.
+const CHECKED: [usize; 5] = [1, 2, 3, 4, 6];
+/// An event is located to this width in time, s.
+const EVENT_WIDTH: f64 = 1e-11;
+
+#[derive(Clone, Debug)]
+pub struct Dopri5<const N: usize, const G: usize> {
+    /// Tolerance: the local error allowed is `tolerance × error_scale` per component.
+    pub tolerance: f64,
+    /// Largest step, s.
+    pub max_step: f64,
+    /// The step the controller proposes next, s.
+    pub h: f64,
+    pub stats: Stats,
+    k: [[f64; N]; 7],
+    g: [[f64; G]; 7],
+    stage: [f64; N],
+    y_new: [f64; N],
+    dense: [[f64; N]; 5],
+    probe: [f64; N],
+    probe_dy: [f64; N],
+    probe_g: [f64; G],
+}
+
+impl<const N: usize, const G: usize> Dopri5<N, G> {
+    pub fn new(tolerance: f64, max_step: f64) -> Self {
+        Dopri5 {
+            tolerance,
+            max_step,
+            h: max_step.min(1e-4),
+            stats: Stats::default(),
+            k: [[0.0; N]; 7],
+            g: [[0.0; G]; 7],
+            stage: [0.0; N],
+            y_new: [0.0; N],
+            dense: [[0.0; N]; 5],
+            probe: [0.0; N],
+            probe_dy: [0.0; N],
+            probe_g: [0.0; G],
+        }
+    }
+
+    /// Advances `(t, y)` to exactly `t_end`, switching `modes` at every located event.
+    pub fn advance<S: Hybrid<N, G>>(
+        &mut self,
+        sys: &S,
+        t: &mut f64,
+        y: &mut [f64; N],
+        modes: &mut S::Modes,
+        t_end: f64,
+    ) -> Result<(), Failure> {
+        sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
+        self.stats.rhs_evals += 1;
+        while *t < t_end {
+            let mut h = self.h.min(self.max_step);
+            let last = h >= t_end - *t;
+            if last {
+                h = t_end - *t;
+            }
+            if h <= 1e-15 * t.abs().max(1.0) {
+                return Err(Failure::StepTooSmall { t: *t, h });
+            }
+            let err = self.attempt(sys, *t, y, modes, h);
+            if !(err <= 1.0) {
+                // Also for a NaN error: shrink and retry, until the step is too small.
+                let factor = if err.is_finite() { (0.9 * err.powf(-0.2)).max(0.2) } else { 0.1 };
+                self.h = h * factor;
+                self.stats.rejected += 1;
+                continue;
+            }
+            self.stats.steps += 1;
+            let grow = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
+            if let Some(index) = CHECKED.iter().position(|&s| first_hit(&self.g[s])) {
+                if let Some(te) = self.locate(sys, *t, h, modes, index) {
+                    *t = te;
+                    y.copy_from_slice(&self.probe);
+                    sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
+                    self.stats.events += 1;
+                    self.stats.rhs_evals += 1;
+                    self.h = h;
+                    continue;
+                }
+            }
+            *t = if last { t_end } else { *t + h };
+            y.copy_from_slice(&self.y_new);
+            self.k[0] = self.k[6];
+            self.g[0] = self.g[6];
+            self.h = h * grow;
+            if !all_finite(y) {
+                return Err(Failure::NotFinite { t: *t });
+            }
+        }
+        Ok(())
+    }
+
+    /// One trial step from `(t, y)` of size `h`; returns the scaled error norm.
+    fn attempt<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, y: &[f64; N], modes: &S::Modes, h: f64) -> f64 {
+        // The step's start, kept for the continuous extension.
+        self.dense[0] = *y;
+        for s in 1..7 {
+            for i in 0..N {
+                let mut acc = 0.0;
+                for (r, a) in A[s][..s].iter().enumerate() {
+                    acc += a * self.k[r][i];
+                }
+                self.stage[i] = y[i] + h * acc;
+            }
+            if s == 6 {
+                self.y_new = self.stage;
+            }
+            let (_, later) = self.k.split_at_mut(s);
+            sys.eval(t + C[s] * h, &self.stage, modes, &mut later[0], &mut self.g[s]);
+        }
+        self.stats.rhs_evals += 6;
+        let scale = sys.error_scale();
+        let mut err: f64 = 0.0;
+        for i in 0..N {
+            if scale[i] > 0.0 {
+                let e: f64 = (0..7).map(|s| E[s] * self.k[s][i]).sum::<f64>() * h;
+                err = err.max(e.abs() / (self.tolerance * scale[i]));
+            }
+        }
+        err
+    }
+
+    /// Finds the earliest instant in the accepted step `[t, t + h]` where a switching function
+    /// is not positive; leaves the state there in `probe`. `None`: the stages' signs were a
+    /// false alarm and the dense output crosses nowhere.
+    fn locate<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, modes: &S::Modes, first: usize) -> Option<f64> {
+        self.prepare_dense(h);
+        let mut ta = 0.0;
+        let mut ga = self.g[0];
+        // The stage values are approximations: confirm a crossing on the dense output.
+        let mut tb = None;
+        for &s in &CHECKED[first..] {
+            self.probe_at(sys, t, h, C[s], modes);
+            if first_hit(&self.probe_g) {
+                tb = Some(C[s]);
+                break;
+            }
+            ta = C[s];
+            ga = self.probe_g;
+        }
+        let mut tb = tb?;
+        let mut gb = self.probe_g;
+        let mut side = 0i8;
+        while (tb - ta) * h > EVENT_WIDTH {
+            // Secant estimate of the earliest crossing among the functions that crossed.
+            let mut tm = tb;
+            for k in 0..G {
+                if gb[k] <= 0.0 && ga[k] > 0.0 {
+                    tm = tm.min(ta + (tb - ta) * ga[k] / (ga[k] - gb[k]));
+                }
+            }
+            // Illinois-like safeguard: bisect when one end keeps moving.
+            let width = tb - ta;
+            if side.abs() >= 2 || !(tm > ta && tm < tb) {
+                tm = ta + 0.5 * width;
+            }
+            tm = tm.clamp(ta + 1e-3 * width, tb - 1e-3 * width);
+            self.probe_at(sys, t, h, tm, modes);
+            if first_hit(&self.probe_g) {
+                tb = tm;
+                gb = self.probe_g;
+                side = if side < 0 { side - 1 } else { -1 };
+            } else {
+                ta = tm;
+                ga = self.probe_g;
+                side = if side > 0 { side + 1 } else { 1 };
+            }
+        }
+        self.probe_at(sys, t, h, tb, modes);
+        Some(t + tb * h)
+    }
+
+    /// Coefficients of the continuous extension over the accepted step.
+    fn prepare_dense(&mut self, h: f64) {
+        for i in 0..N {
+            let dy = self.y_new[i] - self.dense[0][i];
+            let bspl = h * self.k[0][i] - dy;
+            self.dense[1][i] = dy;
+            self.dense[2][i] = bspl;
+            self.dense[3][i] = dy - h * self.k[6][i] - bspl;
+            self.dense[4][i] = h * (0..7).map(|s| D[s] * self.k[s][i]).sum::<f64>();
+        }
+    }
+
+    /// The state at `t + theta·h` on the dense output, evaluated: `probe`, `probe_g`.
+    fn probe_at<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, theta: f64, modes: &S::Modes) {
+        let t1 = 1.0 - theta;
+        for i in 0..N {
+            let d = &self.dense;
+            self.probe[i] = d[0][i] + theta * (d[1][i] + t1 * (d[2][i] + theta * (d[3][i] + t1 * d[4][i])));
+        }
+        sys.eval(t + theta * h, &self.probe, modes, &mut self.probe_dy, &mut self.probe_g);
+        self.stats.rhs_evals += 1;
+    }
+}

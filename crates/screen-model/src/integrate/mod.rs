@@ -1,0 +1,61 @@
+//! Integrators for a hybrid system: a smooth vector field within each mode, and switching
+//! functions that say when a mode ends. The integrators own their work buffers, so a step
+//! never allocates.
+
+mod dopri5;
+mod rk4;
+
+pub use dopri5::Dopri5;
+pub use rk4::Rk4;
+
+/// A vector field with modes held fixed between events.
+pub trait Hybrid<const N: usize, const G: usize> {
+    type Modes: Copy;
+
+    /// `dy = f(t, y)` under `modes`, and the switching functions `g` (positive while the
+    /// modes hold).
+    fn eval(&self, t: f64, y: &[f64; N], modes: &Self::Modes, dy: &mut [f64; N], g: &mut [f64; G]);
+
+    /// Switches modes until they are consistent at `(t, y)`; leaves `dy` and `g` evaluated
+    /// under the final modes. A switch may set a relative rate that is within the switching
+    /// hysteresis to zero.
+    fn resolve(
+        &self,
+        t: f64,
+        y: &mut [f64; N],
+        modes: &mut Self::Modes,
+        dy: &mut [f64; N],
+        g: &mut [f64; G],
+    ) -> Result<(), Failure>;
+
+    /// Absolute error allowed per unit of tolerance, for each component (0: not controlled).
+    fn error_scale(&self) -> &[f64; N];
+}
+
+/// Why an integration stopped.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Failure {
+    /// The modes kept switching at one instant.
+    Inconsistent { t: f64 },
+    /// The step size fell below what time can resolve.
+    StepTooSmall { t: f64, h: f64 },
+    /// The state or its derivative is not finite.
+    NotFinite { t: f64 },
+}
+
+/// Work counters of an integrator.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Stats {
+    pub rhs_evals: u64,
+    pub steps: u64,
+    pub rejected: u64,
+    pub events: u64,
+}
+
+pub(crate) fn first_hit<const G: usize>(g: &[f64; G]) -> bool {
+    g.iter().any(|&v| v <= 0.0)
+}
+
+pub(crate) fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}

@@ -1,0 +1,40 @@
+//! The suspended vibrating screen with its layered feed: the model of MODEL.md (the paper
+//! "Feed material influence on the dynamics of the suspended screen"), its rest state, and
+//! integrators that resolve the contacts, friction and rope hysteresis exactly.
+//!
+//! Where each equation lives:
+//! - eq. 2a–2f (body and vibrator, `P_x`, `P_y` eliminated): [`body`]
+//! - eq. 2g (bearing), eq. 6 (rope hysteresis), eq. 12–17 (impact law, friction): [`laws`]
+//! - eq. 7–11 (rope elongation, swing, force components): [`ropes`]
+//! - eq. 18–19 (feed elements and layers) and their coupling to the body: [`rhs`]
+//! - the stuck and stick modes and their switching: [`modes`], [`switching`]
+//! - the rest state: [`rest`]; energy: [`energy`]
+#![forbid(unsafe_code)]
+
+mod affine;
+pub mod body;
+pub mod energy;
+pub mod integrate;
+pub mod laws;
+pub mod model;
+pub mod modes;
+mod outputs;
+mod params;
+pub mod rest;
+pub mod rhs;
+pub mod ropes;
+mod settings;
+mod simulator;
+mod snapshot;
+pub mod state;
+pub mod switching;
+mod system;
+
+pub use integrate::Stats;
+pub use model::Model;
+pub use outputs::Outputs;
+pub use params::{ParamError, Params};
+pub use settings::{FrictionLaw, Method, Settings};
+pub use simulator::{ModelError, Simulator, StepError};
+pub use snapshot::{SnapshotError, SNAPSHOT_LEN};
+pub use state::Inputs;

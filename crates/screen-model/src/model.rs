@@ -1,0 +1,59 @@
+//! The parameters with the constants derived from them once, shared by every evaluation.
+
+use crate::params::{ParamError, Params};
+
+/// A validated machine: parameters and the constants every right-hand side needs.
+#[derive(Clone, Debug)]
+pub struct Model {
+    pub p: Params,
+    /// `sin(beta)`, `cos(beta)`.
+    pub sin_beta: f64,
+    pub cos_beta: f64,
+    /// `s0 = m·g/(2k)`: the static elongation of each rope (eq. 6), m.
+    pub s0: f64,
+    /// `m_ij`: mass of one feed element, kg.
+    pub m_elem: f64,
+    /// `M_i = Σ_j m_ij`: mass of one feed layer, kg.
+    pub m_layer: f64,
+    /// `p_j`: lever of feed column j about `c_o`, m.
+    pub lever: [f64; 4],
+    /// Velocity hysteresis of the switching functions, m/s or rad/s.
+    pub eps_v: f64,
+    /// Force hysteresis of the switching functions: 1e-7 of an element's weight, N.
+    pub eps_f: f64,
+    /// Force hysteresis of a held rope: 1e-9 of the suspended weight, N.
+    pub eps_rope: f64,
+}
+
+impl Model {
+    pub fn new(p: Params) -> Result<Self, ParamError> {
+        p.validate()?;
+        let m_elem = p.m_element();
+        Ok(Model {
+            p,
+            sin_beta: p.beta.sin(),
+            cos_beta: p.beta.cos(),
+            s0: p.m() * p.g / (2.0 * p.k),
+            m_elem,
+            m_layer: 4.0 * m_elem,
+            lever: p.p(),
+            eps_v: 1e-10,
+            eps_f: 1e-7 * m_elem * p.g,
+            eps_rope: 1e-9 * p.m() * p.g,
+        })
+    }
+
+    /// `R = 1`: the impact law is a plain spring, compression and restitution alike.
+    pub fn elastic_contacts(&self) -> bool {
+        self.p.r >= 1.0
+    }
+
+    /// Stiffness of contact level `c`: `k0` under layer 1, `k1` between layers.
+    pub fn contact_stiffness(&self, c: usize) -> f64 {
+        if c == 0 {
+            self.p.k0
+        } else {
+            self.p.k1
+        }
+    }
+}

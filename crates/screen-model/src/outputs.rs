@@ -1,0 +1,70 @@
+//! What the simulator reports of the machine at one instant.
+
+use crate::body::interaction_force;
+use crate::energy;
+use crate::model::Model;
+use crate::rhs::Forces;
+use crate::state::*;
+
+/// Derived outputs (SI units).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Outputs {
+    pub x: f64,
+    pub y: f64,
+    pub alpha: f64,
+    pub phi: f64,
+    /// `phid`: the vibrator speed, rad/s.
+    pub omega: f64,
+    pub x_dot: f64,
+    pub y_dot: f64,
+    pub alpha_dot: f64,
+    /// `S1`, `S2`: rope tensions, N.
+    pub s1: f64,
+    pub s2: f64,
+    /// `|P|`: the bearing load, N.
+    pub bearing_load: f64,
+    /// `ΣF0_j`: normal force of the feed on the sieve, N.
+    pub sieve_force: f64,
+    /// Mass-weighted mean of the layer rates along the riddle, m/s.
+    pub transport_velocity: f64,
+    /// `x_i`: layer displacements along the riddle, m.
+    pub layer_x: [f64; LAYERS],
+    /// Mechanical energy (kinetic, gravity, ropes, contacts), J.
+    pub energy: f64,
+    /// Work of the drive moment, J.
+    pub drive_work: f64,
+    /// Energy dissipated in the bearings, the rope hysteresis, the impacts and by friction, J.
+    pub bearing_loss: f64,
+    pub rope_loss: f64,
+    pub impact_loss: f64,
+    pub friction_loss: f64,
+}
+
+impl Outputs {
+    pub fn new(m: &Model, y: &State, f: &Forces) -> Self {
+        let p = interaction_force(m, y[PHI], y[PHI + RATE], &f.qdd);
+        let layer_x = [y[x_layer(0)], y[x_layer(1)], y[x_layer(2)], y[x_layer(3)]];
+        Outputs {
+            x: y[X],
+            y: y[Y],
+            alpha: y[ALPHA],
+            phi: y[PHI],
+            omega: y[PHI + RATE],
+            x_dot: y[X + RATE],
+            y_dot: y[Y + RATE],
+            alpha_dot: y[ALPHA + RATE],
+            s1: f.s[0],
+            s2: f.s[1],
+            bearing_load: p[0].hypot(p[1]),
+            sieve_force: f.sieve_normal,
+            transport_velocity: (0..LAYERS).map(|i| y[xd_layer(i)]).sum::<f64>() / LAYERS as f64,
+            layer_x,
+            energy: energy::mechanical(m, y),
+            drive_work: y[W_DRIVE],
+            bearing_loss: y[D_BEARING],
+            rope_loss: y[D_ROPE],
+            impact_loss: y[D_IMPACT],
+            friction_loss: y[D_FRICTION],
+        }
+    }
+}

@@ -1,0 +1,263 @@
+//! The machine's parameters (MODEL.md, "Parameters and defaults"), validated once.
+
+use std::fmt;
+
+/// Every parameter of the model, in SI units. Symbols are the paper's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Params {
+    /// `m_o`: mass of the body (riddle) without the unbalance, kg.
+    pub m_o: f64,
+    /// `J_co`: central moment of inertia of the body, kg·m².
+    pub j_co: f64,
+    /// `m_n`: unbalanced mass of the vibrator, kg.
+    pub m_n: f64,
+    /// `e`: eccentricity of the unbalance, m.
+    pub e: f64,
+    /// `J_cn`: central moment of inertia of the unbalance with the reduced rotor and coupling, kg·m².
+    pub j_cn: f64,
+    /// `H_o`: height of the vibrator axis above the mass centre `c_o`, m.
+    pub h_o: f64,
+    /// `h`: height of the rope attachments above `c_o`, m.
+    pub h: f64,
+    /// `a`: half distance between the rope attachments along the riddle, m.
+    pub a: f64,
+    /// `k`: stiffness of each rope spring, N/m.
+    pub k: f64,
+    /// `l1`: length of rope 1 at the static balance point, m.
+    pub l1: f64,
+    /// `l2`: length of rope 2 at the static balance point, m.
+    pub l2: f64,
+    /// `beta`: inclination of the riddle to the horizontal, rad.
+    pub beta: f64,
+    /// `psi`: hysteresis (absorption) coefficient of the rope springs, 1.
+    pub psi: f64,
+    /// `c`: bearing resistance coefficient of eq. 2g, N·m·s².
+    pub c: f64,
+    /// `M_r`: constant part of the bearing resistance, N·m.
+    pub m_r: f64,
+    /// `feed_ratio`: feed mass as a fraction of `m_o`, 1.
+    pub feed_ratio: f64,
+    /// `k0`: contact stiffness between the sieve and layer 1, N/m.
+    pub k0: f64,
+    /// `k1`: contact stiffness between neighbouring layers, N/m.
+    pub k1: f64,
+    /// `R`: coefficient of restitution of the impact law, 1.
+    pub r: f64,
+    /// `mu`: Coulomb friction coefficient of the feed, 1.
+    pub mu: f64,
+    /// `d1`: distance of the inner feed columns from `c_o` along the riddle, m.
+    pub d1: f64,
+    /// `d2`: distance of the outer feed columns from `c_o` along the riddle, m.
+    pub d2: f64,
+    /// `w`: depth of the sieve surface below `c_o`, m.
+    pub w: f64,
+    /// `g`: gravitational acceleration, m/s².
+    pub g: f64,
+}
+
+/// A parameter that cannot describe a machine: its name and value.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub reason: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+impl Default for Params {
+    fn default() -> Self {
+        Self::throw_3_2()
+    }
+}
+
+impl Params {
+    /// The case "throw 3.2" of the paper: `m_n` = 11 kg.
+    pub fn throw_3_2() -> Self {
+        Params {
+            m_o: 400.0,
+            j_co: 150.0,
+            m_n: 11.0,
+            e: 0.1,
+            j_cn: 0.123,
+            h_o: 0.1,
+            h: 0.05,
+            a: 0.8,
+            k: 87_600.0,
+            l1: 0.85,
+            l2: 0.85,
+            beta: 15f64.to_radians(),
+            psi: 0.1,
+            c: 2.3e-4,
+            m_r: 0.0,
+            feed_ratio: 0.2,
+            k0: 1e7,
+            k1: 1e7,
+            r: 0.0,
+            mu: 0.4,
+            d1: 0.3,
+            d2: 0.9,
+            w: 0.15,
+            g: 9.81,
+        }
+    }
+
+    /// The case "throw 5.4" of the paper: `m_n` = 20 kg.
+    pub fn throw_5_4() -> Self {
+        Params { m_n: 20.0, j_cn: 0.15, ..Self::throw_3_2() }
+    }
+
+    /// The "increased resistance" of the first-half-turn study (Table 3): `M_r` by unbalance.
+    pub fn increased_resistance(&self) -> f64 {
+        if self.m_n > 15.0 {
+            0.3
+        } else {
+            0.2
+        }
+    }
+
+    /// Every parameter with its symbol, in the order of the paper's list.
+    pub fn named(&self) -> [(&'static str, f64); 24] {
+        [
+            ("m_o", self.m_o),
+            ("J_co", self.j_co),
+            ("m_n", self.m_n),
+            ("e", self.e),
+            ("J_cn", self.j_cn),
+            ("H_o", self.h_o),
+            ("h", self.h),
+            ("a", self.a),
+            ("k", self.k),
+            ("l1", self.l1),
+            ("l2", self.l2),
+            ("beta", self.beta),
+            ("psi", self.psi),
+            ("c", self.c),
+            ("M_r", self.m_r),
+            ("feed_ratio", self.feed_ratio),
+            ("k0", self.k0),
+            ("k1", self.k1),
+            ("R", self.r),
+            ("mu", self.mu),
+            ("d1", self.d1),
+            ("d2", self.d2),
+            ("w", self.w),
+            ("g", self.g),
+        ]
+    }
+
+    /// The inverse of [`Params::named`].
+    pub fn from_values(v: [f64; 24]) -> Self {
+        let [m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] = v;
+        Params { m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g }
+    }
+
+    /// Checks that the parameters describe a machine; the first offending one is named.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let err = |name, value, reason| Err(ParamError { name, value, reason });
+        for (name, value) in self.named() {
+            if !value.is_finite() {
+                return err(name, value, "is not finite");
+            }
+        }
+        let positive = [
+            ("m_o", self.m_o),
+            ("J_co", self.j_co),
+            ("m_n", self.m_n),
+            ("e", self.e),
+            ("J_cn", self.j_cn),
+            ("k", self.k),
+            ("l1", self.l1),
+            ("l2", self.l2),
+            ("a", self.a),
+            ("k0", self.k0),
+            ("k1", self.k1),
+            ("g", self.g),
+        ];
+        for (name, value) in positive {
+            if value <= 0.0 {
+                return err(name, value, "must be positive");
+            }
+        }
+        let non_negative = [
+            ("H_o", self.h_o),
+            ("c", self.c),
+            ("M_r", self.m_r),
+            ("mu", self.mu),
+            ("d1", self.d1),
+            ("w", self.w),
+        ];
+        for (name, value) in non_negative {
+            if value < 0.0 {
+                return err(name, value, "must not be negative");
+            }
+        }
+        if self.d2 <= self.d1 {
+            return err("d2", self.d2, "must exceed d1");
+        }
+        if !(0.0..=1.0).contains(&self.psi) {
+            return err("psi", self.psi, "must lie in [0, 1]");
+        }
+        if !(0.0..=1.0).contains(&self.r) {
+            return err("R", self.r, "must lie in [0, 1]");
+        }
+        if !(self.feed_ratio > 0.0 && self.feed_ratio <= 1.0) {
+            return err("feed_ratio", self.feed_ratio, "must lie in (0, 1]");
+        }
+        if !(self.beta >= 0.0 && self.beta < self.mu.atan()) {
+            return err("beta", self.beta, "must lie in [0, atan(mu)): the feed must rest at standstill");
+        }
+        Ok(())
+    }
+
+    /// `m = m_o + m_n` (eq. 5): the suspended mass that sets the ropes' static tension.
+    pub fn m(&self) -> f64 {
+        self.m_o + self.m_n
+    }
+
+    /// `m_ij = m_f / 16`: mass of one feed element, kg.
+    pub fn m_element(&self) -> f64 {
+        self.feed_ratio * self.m_o / 16.0
+    }
+
+    /// `p = (−d2, −d1, +d1, +d2)`: the lever of each feed column about `c_o` (column 1 at the lower end).
+    pub fn p(&self) -> [f64; 4] {
+        [-self.d2, -self.d1, self.d1, self.d2]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid() {
+        Params::throw_3_2().validate().unwrap();
+        Params::throw_5_4().validate().unwrap();
+    }
+
+    #[test]
+    fn bad_values_name_the_parameter() {
+        let cases: [(fn(&mut Params), &str); 6] = [
+            (|p| p.m_o = -1.0, "m_o"),
+            (|p| p.k = 0.0, "k"),
+            (|p| p.feed_ratio = 1.5, "feed_ratio"),
+            (|p| p.feed_ratio = 0.0, "feed_ratio"),
+            (|p| p.beta = 0.4f64.atan(), "beta"),
+            (|p| p.g = f64::NAN, "g"),
+        ];
+        for (spoil, name) in cases {
+            let mut p = Params::default();
+            spoil(&mut p);
+            let e = p.validate().unwrap_err();
+            assert_eq!(e.name, name, "{e}");
+            assert!(e.to_string().contains(name));
+        }
+    }
+}

@@ -1,0 +1,241 @@
+//! The simulator: the machine's state, its modes and an integrator, advanced step by step
+//! with the inputs a co-simulation master sends.
+
+use std::fmt;
+
+use crate::integrate::{Dopri5, Failure, Rk4, Stats};
+use crate::model::Model;
+use crate::modes::{Modes, NG};
+use crate::outputs::Outputs;
+use crate::params::{ParamError, Params};
+use crate::rest::rest_state;
+use crate::rhs::{evaluate, Law};
+use crate::settings::{FrictionLaw, Method, Settings};
+use crate::state::*;
+use crate::system::{error_scale, ScreenSystem};
+
+/// A parameter or setting that cannot be used.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError(pub ParamError);
+
+impl fmt::Display for ModelError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        self.0.fmt(f)
+    }
+}
+impl std::error::Error for ModelError {}
+
+/// A step that could not be taken; the simulator is left as it was before it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum StepError {
+    BadStep { h: f64 },
+    BadInputs { inputs: Inputs },
+    Integration { t: f64, failure: Failure },
+}
+
+impl fmt::Display for StepError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            StepError::BadStep { h } => write!(f, "step size {h} s is not positive and finite"),
+            StepError::BadInputs { inputs } => write!(
+                f,
+                "inputs are not finite: M = {}, Q_x = {}, Q_y = {} (rates {}, {}, {})",
+                inputs.m, inputs.q_x, inputs.q_y, inputs.m_rate, inputs.q_x_rate, inputs.q_y_rate
+            ),
+            StepError::Integration { t, failure } => match failure {
+                Failure::Inconsistent { t: at } => {
+                    write!(f, "step from t = {t} s: the contact and friction modes keep switching at t = {at} s")
+                }
+                Failure::StepTooSmall { t: at, h } => {
+                    write!(f, "step from t = {t} s: the integrator's step fell to {h} s at t = {at} s")
+                }
+                Failure::NotFinite { t: at } => {
+                    write!(f, "step from t = {t} s: the state became non-finite at t = {at} s")
+                }
+            },
+        }
+    }
+}
+impl std::error::Error for StepError {}
+
+#[derive(Clone, Debug)]
+enum Integrator {
+    Events(Box<Dopri5<N, NG>>),
+    Rk4(Box<Rk4<N, NG>>),
+}
+
+impl Integrator {
+    fn new(s: &Settings) -> Self {
+        match s.method {
+            Method::Events => Integrator::Events(Box::new(Dopri5::new(s.tolerance, s.max_step))),
+            Method::Rk4 => Integrator::Rk4(Box::new(Rk4::new(s.rk4_step))),
+        }
+    }
+
+    fn stats(&self) -> Stats {
+        match self {
+            Integrator::Events(i) => i.stats,
+            Integrator::Rk4(i) => i.stats,
+        }
+    }
+}
+
+/// What one step changes, kept to restore it when the step fails.
+#[derive(Clone, Copy)]
+struct Checkpoint {
+    t: f64,
+    y: State,
+    modes: Modes,
+    h: f64,
+    stats: Stats,
+}
+
+#[derive(Clone, Debug)]
+pub struct Simulator {
+    pub(crate) model: Model,
+    pub(crate) settings: Settings,
+    pub(crate) t: f64,
+    pub(crate) y: State,
+    pub(crate) modes: Modes,
+    pub(crate) inputs: Inputs,
+    integrator: Integrator,
+    scale: State,
+}
+
+impl Simulator {
+    /// A machine at its rest state at `t = 0`.
+    pub fn new(params: Params, settings: Settings) -> Result<Self, ModelError> {
+        settings.validate().map_err(ModelError)?;
+        let model = Model::new(params).map_err(ModelError)?;
+        let (y, modes) = rest_state(&model);
+        Ok(Simulator {
+            model,
+            settings,
+            t: 0.0,
+            y,
+            modes,
+            inputs: Inputs::default(),
+            integrator: Integrator::new(&settings),
+            scale: error_scale(),
+        })
+    }
+
+    pub fn params(&self) -> &Params {
+        &self.model.p
+    }
+
+    pub fn settings(&self) -> &Settings {
+        &self.settings
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The integrated vector: the 48 states and the energy accounts.
+    pub fn state(&self) -> &State {
+        &self.y
+    }
+
+    /// Replaces the state (for tests and studies that start elsewhere than at rest); the
+    /// modes are found anew at the next step.
+    pub fn set_state(&mut self, y: State) {
+        self.y = y;
+    }
+
+    pub fn modes(&self) -> &Modes {
+        &self.modes
+    }
+
+    pub fn stats(&self) -> Stats {
+        self.integrator.stats()
+    }
+
+    /// Advances by `h` with `inputs` starting at their values and changing at their rates.
+    /// On error nothing changes.
+    pub fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), StepError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError::BadStep { h });
+        }
+        if !inputs.is_finite() {
+            return Err(StepError::BadInputs { inputs: *inputs });
+        }
+        let saved = self.checkpoint();
+        let t_end = self.t + h;
+        let sys = ScreenSystem {
+            model: &self.model,
+            literal: self.settings.friction == FrictionLaw::Literal,
+            inputs: *inputs,
+            t0: self.t,
+            scale: &self.scale,
+        };
+        let result = match &mut self.integrator {
+            Integrator::Events(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
+            Integrator::Rk4(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
+        };
+        match result {
+            Ok(()) => {
+                self.inputs = Inputs { m: inputs.at(h).m, q_x: inputs.at(h).q_x, q_y: inputs.at(h).q_y, ..*inputs };
+                Ok(())
+            }
+            Err(failure) => {
+                self.restore(&saved);
+                Err(StepError::Integration { t: saved.t, failure })
+            }
+        }
+    }
+
+    /// The outputs at the current state, with the inputs as they stand at the end of the
+    /// last step.
+    pub fn outputs(&self) -> Outputs {
+        let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
+        let law = match self.settings.friction {
+            FrictionLaw::Literal => Law::Literal,
+            FrictionLaw::Stick => Law::Modal(&self.modes),
+        };
+        let forces = evaluate(&self.model, &self.y, law, &self.inputs.at(0.0), &mut dy, &mut g);
+        Outputs::new(&self.model, &self.y, &forces)
+    }
+
+    fn checkpoint(&self) -> Checkpoint {
+        let (h, stats) = match &self.integrator {
+            Integrator::Events(i) => (i.h, i.stats),
+            Integrator::Rk4(i) => (i.step, i.stats),
+        };
+        Checkpoint { t: self.t, y: self.y, modes: self.modes, h, stats }
+    }
+
+    fn restore(&mut self, c: &Checkpoint) {
+        self.t = c.t;
+        self.y = c.y;
+        self.modes = c.modes;
+        match &mut self.integrator {
+            Integrator::Events(i) => {
+                i.h = c.h;
+                i.stats = c.stats;
+            }
+            Integrator::Rk4(i) => i.stats = c.stats,
+        }
+    }
+
+    /// The step the event integrator proposes next (part of the state that makes a
+    /// continuation reproducible).
+    pub(crate) fn proposed_step(&self) -> f64 {
+        match &self.integrator {
+            Integrator::Events(i) => i.h,
+            Integrator::Rk4(i) => i.step,
+        }
+    }
+
+    pub(crate) fn rebuild(model: Model, settings: Settings, t: f64, y: State, modes: Modes, inputs: Inputs, h: f64, stats: Stats) -> Self {
+        let mut integrator = Integrator::new(&settings);
+        match &mut integrator {
+            Integrator::Events(i) => {
+                i.h = h;
+                i.stats = stats;
+            }
+            Integrator::Rk4(i) => i.stats = stats,
+        }
+        Simulator { model, settings, t, y, modes, inputs, integrator, scale: error_scale() }
+    }
+}

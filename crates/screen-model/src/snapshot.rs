@@ -1,0 +1,141 @@
+//! A pointer-free, versioned byte form of a simulator, so that a state saved in one process
+//! continues bit-identically in another.
+//!
+//! Layout (little endian): magic `SSCR`, version u32, payload, FNV-1a 64 hash of all before
+//! it. Payload: parameters (24 f64), settings (method u8, friction u8, 3 f64), time, state
+//! (53 f64), modes, inputs (6 f64), proposed step, work counters (4 u64).
+
+use std::fmt;
+
+use crate::integrate::Stats;
+use crate::model::Model;
+use crate::modes::Modes;
+use crate::params::Params;
+use crate::settings::{FrictionLaw, Method, Settings};
+use crate::simulator::Simulator;
+use crate::state::{Inputs, N};
+
+const MAGIC: &[u8; 4] = b"SSCR";
+const VERSION: u32 = 1;
+/// Length of a snapshot in bytes.
+pub const SNAPSHOT_LEN: usize = 4 + 4 + 24 * 8 + 2 + 3 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 4 * 8 + 8;
+
+/// Why bytes are not a snapshot of this model.
+#[derive(Clone, Debug, PartialEq)]
+pub enum SnapshotError {
+    Length { expected: usize, found: usize },
+    NotThisModel,
+    Version { expected: u32, found: u32 },
+    Corrupted,
+    Invalid(String),
+}
+
+impl fmt::Display for SnapshotError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SnapshotError::Length { expected, found } => {
+                write!(f, "serialized state has {found} bytes, expected {expected}")
+            }
+            SnapshotError::NotThisModel => write!(f, "serialized state is not of the SuspendedScreen model"),
+            SnapshotError::Version { expected, found } => {
+                write!(f, "serialized state has format version {found}, expected {expected}")
+            }
+            SnapshotError::Corrupted => write!(f, "serialized state is corrupted (checksum mismatch)"),
+            SnapshotError::Invalid(why) => write!(f, "serialized state is invalid: {why}"),
+        }
+    }
+}
+impl std::error::Error for SnapshotError {}
+
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Reader<'_> {
+    fn take<const K: usize>(&mut self) -> [u8; K] {
+        let mut out = [0u8; K];
+        out.copy_from_slice(&self.bytes[self.at..self.at + K]);
+        self.at += K;
+        out
+    }
+    fn f64(&mut self) -> f64 {
+        f64::from_le_bytes(self.take())
+    }
+    fn u64(&mut self) -> u64 {
+        u64::from_le_bytes(self.take())
+    }
+}
+
+impl Simulator {
+    /// Appends the snapshot to `out` (which it clears first).
+    pub fn write_snapshot(&self, out: &mut Vec<u8>) {
+        out.clear();
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&VERSION.to_le_bytes());
+        let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
+        for (_, v) in self.model.p.named() {
+            put(v);
+        }
+        let s = &self.settings;
+        let i = &self.inputs;
+        let values = [s.tolerance, s.max_step, s.rk4_step, self.t];
+        let flags = [(s.method == Method::Rk4) as u8, (s.friction == FrictionLaw::Literal) as u8];
+        out.extend_from_slice(&flags);
+        let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
+        values.iter().chain(self.y.iter()).for_each(|&v| put(v));
+        out.extend_from_slice(&self.modes.to_bytes());
+        let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
+        [i.m, i.q_x, i.q_y, i.m_rate, i.q_x_rate, i.q_y_rate, self.proposed_step()].iter().for_each(|&v| put(v));
+        let st = self.stats();
+        for c in [st.rhs_evals, st.steps, st.rejected, st.events] {
+            out.extend_from_slice(&c.to_le_bytes());
+        }
+        let hash = fnv1a(out);
+        out.extend_from_slice(&hash.to_le_bytes());
+    }
+
+    /// Replaces this simulator by the one in `bytes`; on error nothing changes.
+    pub fn read_snapshot(&mut self, bytes: &[u8]) -> Result<(), SnapshotError> {
+        if bytes.len() != SNAPSHOT_LEN {
+            return Err(SnapshotError::Length { expected: SNAPSHOT_LEN, found: bytes.len() });
+        }
+        if &bytes[..4] != MAGIC {
+            return Err(SnapshotError::NotThisModel);
+        }
+        let version = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]);
+        if version != VERSION {
+            return Err(SnapshotError::Version { expected: VERSION, found: version });
+        }
+        let (body, hash) = bytes.split_at(SNAPSHOT_LEN - 8);
+        if fnv1a(body).to_le_bytes() != hash {
+            return Err(SnapshotError::Corrupted);
+        }
+        let mut r = Reader { bytes, at: 8 };
+        let mut values = [0.0; 24];
+        values.iter_mut().for_each(|v| *v = r.f64());
+        let params = Params::from_values(values);
+        let flags: [u8; 2] = r.take();
+        let method = if flags[0] == 1 { Method::Rk4 } else { Method::Events };
+        let friction = if flags[1] == 1 { FrictionLaw::Literal } else { FrictionLaw::Stick };
+        let settings = Settings { method, friction, tolerance: r.f64(), max_step: r.f64(), rk4_step: r.f64() };
+        let t = r.f64();
+        let mut y = [0.0; N];
+        y.iter_mut().for_each(|v| *v = r.f64());
+        let modes = Modes::from_bytes(&r.take()).ok_or_else(|| SnapshotError::Invalid("unknown mode".into()))?;
+        let inputs = Inputs { m: r.f64(), q_x: r.f64(), q_y: r.f64(), m_rate: r.f64(), q_x_rate: r.f64(), q_y_rate: r.f64() };
+        let h = r.f64();
+        let stats = Stats { rhs_evals: r.u64(), steps: r.u64(), rejected: r.u64(), events: r.u64() };
+        settings.validate().map_err(|e| SnapshotError::Invalid(e.to_string()))?;
+        let model = Model::new(params).map_err(|e| SnapshotError::Invalid(e.to_string()))?;
+        if !(t.is_finite() && h > 0.0 && y.iter().all(|v| v.is_finite())) {
+            return Err(SnapshotError::Invalid("non-finite time, step or state".into()));
+        }
+        *self = Simulator::rebuild(model, settings, t, y, modes, inputs, h, stats);
+        Ok(())
+    }
+}

@@ -1,0 +1,189 @@
+//! Mode changes: what each mode becomes when one of its switching functions reaches zero,
+//! and the search for a consistent set of modes after an event.
+
+use nalgebra::{Matrix2, Vector2, Vector4};
+
+use crate::body::mass_matrix;
+use crate::model::Model;
+use crate::ropes;
+use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
+use crate::rhs::{evaluate, Forces, Law};
+use crate::state::*;
+
+/// Switches every mode whose switching function is not positive; true if any changed.
+/// A contact that becomes stuck or an interface that begins to stick has its relative rate
+/// (below the velocity hysteresis, since its function just crossed) set to exactly zero, so
+/// that the hystereses of the modes it may switch to next start from zero.
+pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG]) -> bool {
+    let hit = |k: usize| g[k] <= 0.0;
+    let mut changed = false;
+    for j in 0..COLUMNS {
+        for c in 0..LAYERS {
+            let (a, b) = (hit(g_contact(j, c, 0)), hit(g_contact(j, c, 1)));
+            if !(a || b) {
+                continue;
+            }
+            let mode = &mut modes.contact[j][c];
+            let was = *mode;
+            *mode = match (*mode, a) {
+                (Contact::Free, _) => Contact::Compressing,
+                (Contact::Compressing, _) if m.elastic_contacts() => Contact::Free,
+                (Contact::Compressing, _) => Contact::Stuck,
+                // Penetration rate back at zero with the gap still closed: the law's force jumps
+                // between R²·kc·d and kc·d there, so the contact first holds (Filippov).
+                (Contact::Restoring, true) if m.elastic_contacts() => Contact::Compressing,
+                (Contact::Restoring, true) => Contact::Stuck,
+                (Contact::Restoring, false) => Contact::Free,
+                (Contact::Stuck, true) => Contact::Restoring,
+                (Contact::Stuck, false) => Contact::Compressing,
+            };
+            if *mode == Contact::Stuck && was != Contact::Stuck {
+                hold_contact(m, y, modes, j, c);
+            }
+            changed = true;
+        }
+    }
+    for c in 0..LAYERS {
+        let (a, b) = (hit(g_friction(c, 0)), hit(g_friction(c, 1)));
+        if !(a || b) {
+            continue;
+        }
+        let mode = &mut modes.friction[c];
+        *mode = match (*mode, a) {
+            (Friction::Stick, true) => Friction::SlipNegative,
+            (Friction::Stick, false) => Friction::SlipPositive,
+            _ => Friction::Stick,
+        };
+        if *mode == Friction::Stick {
+            hold_friction(m, y, modes, c);
+        }
+        changed = true;
+    }
+    let mut newly_held = false;
+    for i in 0..2 {
+        let (a, b) = (hit(g_rope(i, 0)), hit(g_rope(i, 1)));
+        if a || b {
+            let can_hold = m.p.psi > 0.0 && modes.rope_taut[i];
+            modes.rope[i] = match (modes.rope[i], a) {
+                (Rope::Held, true) => Rope::Unloading,
+                (Rope::Held, false) => Rope::Loading,
+                (_, _) if can_hold => Rope::Held,
+                (Rope::Loading, _) => Rope::Unloading,
+                (Rope::Unloading, _) => Rope::Loading,
+            };
+            newly_held |= modes.rope[i] == Rope::Held;
+            changed = true;
+        }
+        if hit(g_rope(i, 2)) {
+            modes.rope_taut[i] = !modes.rope_taut[i];
+            changed = true;
+        }
+    }
+    if newly_held {
+        hold_ropes(m, y, modes);
+    }
+    if hit(G_BEARING) {
+        let rel = y[PHI + RATE] - y[ALPHA + RATE];
+        modes.bearing = if modes.bearing != 0 { 0 } else { rel.signum() as i8 };
+        changed = true;
+    }
+    changed
+}
+
+/// Sets the elongation rates of the held ropes to exactly zero by the smallest change of the
+/// body's kinetic energy, `qd += A⁻¹·N·s`; the feed standing on the sieve goes along.
+fn hold_ropes(m: &Model, y: &mut State, modes: &Modes) {
+    let q = [y[X], y[Y], y[ALPHA]];
+    let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
+    let rk = ropes::kinematics(m, q, qd);
+    let Some(a_inv) = mass_matrix(m, y[PHI]).try_inverse() else { return };
+    // The held ropes' directions; a rope not held gets a unit row that leaves it alone.
+    let mut n = [Vector4::zeros(); 2];
+    let mut gram = Matrix2::identity();
+    let mut fd = Vector2::zeros();
+    for i in 0..2 {
+        if modes.rope[i] == Rope::Held {
+            n[i] = Vector4::from(ropes::direction(m, i, rk.delta[i]));
+            fd[i] = rk.fd[i];
+        }
+    }
+    for r in 0..2 {
+        for c in 0..2 {
+            if modes.rope[r] == Rope::Held && modes.rope[c] == Rope::Held {
+                gram[(r, c)] = n[r].dot(&(a_inv * n[c]));
+            }
+        }
+    }
+    let Some(s) = gram.lu().solve(&fd) else { return };
+    let dqd = a_inv * (n[0] * s[0] + n[1] * s[1]);
+    for k in 0..4 {
+        y[k + RATE] += dqd[k];
+    }
+    for j in 0..COLUMNS {
+        for c in 0..LAYERS {
+            if modes.contact[j][c] != Contact::Stuck {
+                break;
+            }
+            y[yd_elem(c, j)] += dqd[1] + m.lever[j] * dqd[2];
+        }
+    }
+    for c in 0..LAYERS {
+        if modes.friction[c] != Friction::Stick {
+            break;
+        }
+        y[xd_layer(c)] += dqd[0] - m.p.w * dqd[2];
+    }
+}
+
+/// Gives the block above contact (j, c) the normal rate of what is below it.
+fn hold_contact(m: &Model, y: &mut State, modes: &Modes, j: usize, c: usize) {
+    let below = if c == 0 { y[Y + RATE] + m.lever[j] * y[ALPHA + RATE] } else { y[yd_elem(c - 1, j)] };
+    let delta = below - y[yd_elem(c, j)];
+    for i in c..LAYERS {
+        if i > c && modes.contact[j][i] != Contact::Stuck {
+            break;
+        }
+        y[yd_elem(i, j)] += delta;
+    }
+}
+
+/// Gives the layers above interface c the rate along the riddle of what is below them.
+fn hold_friction(m: &Model, y: &mut State, modes: &Modes, c: usize) {
+    let below = if c == 0 { y[X + RATE] - m.p.w * y[ALPHA + RATE] } else { y[xd_layer(c - 1)] };
+    let delta = below - y[xd_layer(c)];
+    for i in c..LAYERS {
+        if i > c && modes.friction[i] != Friction::Stick {
+            break;
+        }
+        y[xd_layer(i)] += delta;
+    }
+}
+
+/// The modes could not be made consistent: they keep switching at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Inconsistent {
+    pub t: f64,
+}
+
+/// Switching rounds tried at one instant before giving up.
+const MAX_ROUNDS: usize = 64;
+
+/// Switches modes until every switching function is positive at `y`; leaves `dy` and `g`
+/// evaluated under the final modes.
+pub fn resolve(
+    m: &Model,
+    t: f64,
+    y: &mut State,
+    modes: &mut Modes,
+    load: &Load,
+    dy: &mut State,
+    g: &mut [f64; NG],
+) -> Result<Forces, Inconsistent> {
+    for _ in 0..MAX_ROUNDS {
+        let forces = evaluate(m, y, Law::Modal(modes), load, dy, g);
+        if !switch_violated(m, y, modes, g) {
+            return Ok(forces);
+        }
+    }
+    Err(Inconsistent { t })
+}

@@ -1,0 +1,67 @@
+//! The screen as a hybrid system for the integrators: the model, the laws, and the inputs
+//! over the current step.
+
+use crate::integrate::{Failure, Hybrid};
+use crate::model::Model;
+use crate::modes::{Modes, NG};
+use crate::rhs::{evaluate, Law};
+use crate::state::*;
+use crate::switching::resolve;
+
+pub struct ScreenSystem<'a> {
+    pub model: &'a Model,
+    /// The paper's laws taken literally instead of the modes.
+    pub literal: bool,
+    pub inputs: Inputs,
+    /// Time at which `inputs` hold their start values.
+    pub t0: f64,
+    pub scale: &'a State,
+}
+
+/// Absolute error per unit of tolerance: 1 mm and 1 mrad on positions, 0.1 m/s on rates,
+/// 1 rad and 10 rad/s on the vibrator; the energy accounts ride along uncontrolled.
+pub fn error_scale() -> State {
+    let mut s = [0.0; N];
+    s[..3].fill(1e-3);
+    s[PHI] = 1.0;
+    s[RATE..RATE + 3].fill(0.1);
+    s[PHI + RATE] = 10.0;
+    for i in 0..LAYERS {
+        s[x_layer(i)] = 1e-3;
+        s[xd_layer(i)] = 0.1;
+        for j in 0..COLUMNS {
+            s[y_elem(i, j)] = 1e-3;
+            s[yd_elem(i, j)] = 0.1;
+        }
+    }
+    s
+}
+
+impl Hybrid<N, NG> for ScreenSystem<'_> {
+    type Modes = Modes;
+
+    fn eval(&self, t: f64, y: &State, modes: &Modes, dy: &mut State, g: &mut [f64; NG]) {
+        let load = self.inputs.at(t - self.t0);
+        if self.literal {
+            evaluate(self.model, y, Law::Literal, &load, dy, g);
+            g.fill(f64::MAX);
+        } else {
+            evaluate(self.model, y, Law::Modal(modes), &load, dy, g);
+        }
+    }
+
+    fn resolve(&self, t: f64, y: &mut State, modes: &mut Modes, dy: &mut State, g: &mut [f64; NG]) -> Result<(), Failure> {
+        if self.literal {
+            self.eval(t, y, modes, dy, g);
+            return Ok(());
+        }
+        let load = self.inputs.at(t - self.t0);
+        resolve(self.model, t, y, modes, &load, dy, g)
+            .map(|_| ())
+            .map_err(|e| Failure::Inconsistent { t: e.t })
+    }
+
+    fn error_scale(&self) -> &State {
+        self.scale
+    }
+}
