@@ -210,7 +210,8 @@ impl Params {
         if !(self.feed_ratio > 0.0 && self.feed_ratio <= 1.0) {
             return err("feed_ratio", self.feed_ratio, "must lie in (0, 1]");
         }
-        if !(self.beta >= 0.0 && self.beta < self.mu.atan()) {
+        // The feed must rest at standstill: below the angle of friction, or on a level riddle.
+        if !(self.beta == 0.0 || (self.beta > 0.0 && self.beta < self.mu.atan())) {
             return err("beta", self.beta, "must lie in [0, atan(mu)): the feed must rest at standstill");
         }
         Ok(())

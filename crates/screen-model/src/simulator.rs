@@ -12,7 +12,7 @@ use crate::rest::rest_state;
 use crate::rhs::{evaluate, Law};
 use crate::settings::{FrictionLaw, Method, Settings};
 use crate::state::*;
-use crate::system::{error_scale, ScreenSystem};
+use crate::system::{error_scale, Driven, Excitation, Given, ScreenSystem};
 
 /// A parameter or setting that cannot be used.
 #[derive(Clone, Debug, PartialEq)]
@@ -154,35 +154,43 @@ impl Simulator {
     /// Advances by `h` with `inputs` starting at their values and changing at their rates.
     /// On error nothing changes.
     pub fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), StepError> {
-        if !(h > 0.0 && h.is_finite()) {
-            return Err(StepError::BadStep { h });
-        }
         if !inputs.is_finite() {
             return Err(StepError::BadInputs { inputs: *inputs });
+        }
+        self.advance(h, Given { inputs: *inputs, t0: self.t })?;
+        let end = inputs.at(h);
+        self.inputs = Inputs { m: end.m, q_x: end.q_x, q_y: end.q_y, ..*inputs };
+        Ok(())
+    }
+
+    /// Advances by `h` with the drive moment `M = drive(t, phid)` evaluated within the
+    /// integrator: a drive and the machine integrated as one system.
+    pub fn step_driven<F: Fn(f64, f64) -> f64>(&mut self, h: f64, drive: F) -> Result<(), StepError> {
+        self.advance(h, Driven(&drive))?;
+        self.inputs = Inputs::held(drive(self.t, self.y[PHI + RATE]));
+        Ok(())
+    }
+
+    fn advance<E: Excitation>(&mut self, h: f64, excitation: E) -> Result<(), StepError> {
+        if !(h > 0.0 && h.is_finite()) {
+            return Err(StepError::BadStep { h });
         }
         let saved = self.checkpoint();
         let t_end = self.t + h;
         let sys = ScreenSystem {
             model: &self.model,
             literal: self.settings.friction == FrictionLaw::Literal,
-            inputs: *inputs,
-            t0: self.t,
+            excitation,
             scale: &self.scale,
         };
         let result = match &mut self.integrator {
             Integrator::Events(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
             Integrator::Rk4(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
         };
-        match result {
-            Ok(()) => {
-                self.inputs = Inputs { m: inputs.at(h).m, q_x: inputs.at(h).q_x, q_y: inputs.at(h).q_y, ..*inputs };
-                Ok(())
-            }
-            Err(failure) => {
-                self.restore(&saved);
-                Err(StepError::Integration { t: saved.t, failure })
-            }
-        }
+        result.map_err(|failure| {
+            self.restore(&saved);
+            StepError::Integration { t: saved.t, failure }
+        })
     }
 
     /// The outputs at the current state, with the inputs as they stand at the end of the

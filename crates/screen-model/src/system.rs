@@ -8,13 +8,38 @@ use crate::rhs::{evaluate, Law};
 use crate::state::*;
 use crate::switching::resolve;
 
-pub struct ScreenSystem<'a> {
+/// What drives the machine over a step: the loads at an instant of it.
+pub trait Excitation {
+    fn load(&self, t: f64, y: &State) -> Load;
+}
+
+/// Inputs from outside, held or changing at their rates from `t0` on.
+pub struct Given {
+    pub inputs: Inputs,
+    pub t0: f64,
+}
+
+impl Excitation for Given {
+    fn load(&self, t: f64, _: &State) -> Load {
+        self.inputs.at(t - self.t0)
+    }
+}
+
+/// A drive moment that depends on time and the vibrator speed, `M(t, phid)`, evaluated
+/// within the integrator (no communication step between drive and machine).
+pub struct Driven<F>(pub F);
+
+impl<F: Fn(f64, f64) -> f64> Excitation for Driven<F> {
+    fn load(&self, t: f64, y: &State) -> Load {
+        Load { m: (self.0)(t, y[PHI + RATE]), q_x: 0.0, q_y: 0.0 }
+    }
+}
+
+pub struct ScreenSystem<'a, E> {
     pub model: &'a Model,
     /// The paper's laws taken literally instead of the modes.
     pub literal: bool,
-    pub inputs: Inputs,
-    /// Time at which `inputs` hold their start values.
-    pub t0: f64,
+    pub excitation: E,
     pub scale: &'a State,
 }
 
@@ -37,11 +62,11 @@ pub fn error_scale() -> State {
     s
 }
 
-impl Hybrid<N, NG> for ScreenSystem<'_> {
+impl<E: Excitation> Hybrid<N, NG> for ScreenSystem<'_, E> {
     type Modes = Modes;
 
     fn eval(&self, t: f64, y: &State, modes: &Modes, dy: &mut State, g: &mut [f64; NG]) {
-        let load = self.inputs.at(t - self.t0);
+        let load = self.excitation.load(t, y);
         if self.literal {
             evaluate(self.model, y, Law::Literal, &load, dy, g);
             g.fill(f64::MAX);
@@ -55,7 +80,7 @@ impl Hybrid<N, NG> for ScreenSystem<'_> {
             self.eval(t, y, modes, dy, g);
             return Ok(());
         }
-        let load = self.inputs.at(t - self.t0);
+        let load = self.excitation.load(t, y);
         resolve(self.model, t, y, modes, &load, dy, g)
             .map(|_| ())
             .map_err(|e| Failure::Inconsistent { t: e.t })

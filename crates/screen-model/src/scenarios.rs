@@ -1,0 +1,172 @@
+//! The scenarios of MODEL.md run natively, with the drive inside the integrator: steady
+//! state, start-up through resonance and coasting, and the first half-turn.
+
+use crate::measure::{amplitude_per_revolution, throw_coefficient, Sample};
+use crate::simulator::{ModelError, Simulator, StepError};
+use crate::{Params, Settings};
+
+/// A drive's moment at the vibrator speed `omega` while its supply is on, N·m.
+pub type Drive<'a> = &'a dyn Fn(f64) -> f64;
+
+/// Sampling interval of the records, s.
+const SAMPLE: f64 = 2.5e-4;
+
+#[derive(Debug)]
+pub enum ScenarioError {
+    Model(ModelError),
+    Step(StepError),
+}
+
+impl std::fmt::Display for ScenarioError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ScenarioError::Model(e) => e.fmt(f),
+            ScenarioError::Step(e) => e.fmt(f),
+        }
+    }
+}
+impl std::error::Error for ScenarioError {}
+impl From<ModelError> for ScenarioError {
+    fn from(e: ModelError) -> Self {
+        ScenarioError::Model(e)
+    }
+}
+impl From<StepError> for ScenarioError {
+    fn from(e: StepError) -> Self {
+        ScenarioError::Step(e)
+    }
+}
+
+/// Steady operation: amplitudes, speed, throw and transport.
+#[derive(Clone, Copy, Debug)]
+pub struct Steady {
+    /// `A_x`, `A_y`: amplitudes of the body along and normal to the riddle, m.
+    pub a_x: f64,
+    pub a_y: f64,
+    /// Mean vibrator speed over the window, rad/s.
+    pub omega: f64,
+    /// `k_p`: coefficient of throw.
+    pub k_p: f64,
+    /// Mean transport velocity of the four layers, positive down the slope, m/s.
+    pub v_transport: f64,
+    /// Right-hand sides evaluated per simulated second.
+    pub rhs_per_second: f64,
+    pub events_per_second: f64,
+}
+
+/// Runs `duration` of the drive from rest; measures over the last `window` (MODEL.md: 12 s, 2 s).
+pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64, window: f64) -> Result<Steady, ScenarioError> {
+    let mut sim = Simulator::new(params, settings)?;
+    let driven = |_: f64, omega: f64| drive(omega);
+    sim.step_driven(duration - window, driven)?;
+    let layers_before = sim.outputs().layer_x;
+    let work_before = sim.stats();
+    let samples = record(&mut sim, window, &driven)?;
+    let work = sim.stats();
+    let layers_after = sim.outputs().layer_x;
+    let a_x = amplitude_per_revolution(&samples, |s| s.x);
+    let a_y = amplitude_per_revolution(&samples, |s| s.y);
+    let omega = samples.iter().map(|s| s.omega).sum::<f64>() / samples.len() as f64;
+    let v_transport = (0..4).map(|i| (layers_after[i] - layers_before[i]) / window).sum::<f64>() / 4.0;
+    Ok(Steady {
+        a_x,
+        a_y,
+        omega,
+        k_p: throw_coefficient(a_y, omega, params.g, params.beta),
+        v_transport,
+        rhs_per_second: (work.rhs_evals - work_before.rhs_evals) as f64 / window,
+        events_per_second: (work.events - work_before.events) as f64 / window,
+    })
+}
+
+/// Samples the motion every [`SAMPLE`] over `span`.
+fn record(sim: &mut Simulator, span: f64, drive: &dyn Fn(f64, f64) -> f64) -> Result<Vec<Sample>, StepError> {
+    let n = (span / SAMPLE).round() as usize;
+    let mut out = Vec::with_capacity(n + 1);
+    out.push(sample(sim));
+    for _ in 0..n {
+        sim.step_driven(SAMPLE, drive)?;
+        out.push(sample(sim));
+    }
+    Ok(out)
+}
+
+fn sample(sim: &Simulator) -> Sample {
+    let y = sim.state();
+    use crate::state::*;
+    Sample { t: sim.time(), x: y[X], y: y[Y], alpha: y[ALPHA], phi: y[PHI], omega: y[PHI + RATE] }
+}
+
+/// Start-up through resonance, switch-off and coasting to the first reversal of the vibrator.
+#[derive(Clone, Copy, Debug)]
+pub struct Transient {
+    /// Maxima of `|x − x0|`, `|y − y0|`, `|alpha − alpha0|` during start-up, m, m, rad.
+    pub start_up: [f64; 3],
+    /// The same during coasting.
+    pub coasting: [f64; 3],
+    /// Time from switch-off to the first change of sign of `phid`, s.
+    pub coasting_time: f64,
+}
+
+/// Sampling interval of the transient maxima, s.
+const TRANSIENT_SAMPLE: f64 = 5e-4;
+
+/// Kloss start-up from rest, supply off at `t_off`, coasting until `phid` changes sign
+/// (at most `t_max`).
+pub fn transient(params: Params, settings: Settings, drive: Drive, t_off: f64, t_max: f64) -> Result<Transient, ScenarioError> {
+    let mut sim = Simulator::new(params, settings)?;
+    let rest = sim.outputs();
+    let deviation = |sim: &Simulator| {
+        let o = sim.outputs();
+        [(o.x - rest.x).abs(), (o.y - rest.y).abs(), (o.alpha - rest.alpha).abs()]
+    };
+    let mut start_up = [0.0f64; 3];
+    let steps = (t_off / TRANSIENT_SAMPLE).round() as usize;
+    for _ in 0..steps {
+        sim.step_driven(TRANSIENT_SAMPLE, |_, omega| drive(omega))?;
+        let d = deviation(&sim);
+        (0..3).for_each(|k| start_up[k] = start_up[k].max(d[k]));
+    }
+    let mut coasting = [0.0f64; 3];
+    let sense = sim.outputs().omega.signum();
+    while sim.time() < t_max {
+        sim.step(TRANSIENT_SAMPLE, &Default::default())?;
+        let d = deviation(&sim);
+        (0..3).for_each(|k| coasting[k] = coasting[k].max(d[k]));
+        if sim.outputs().omega * sense <= 0.0 {
+            break;
+        }
+    }
+    Ok(Transient { start_up, coasting, coasting_time: sim.time() - t_off })
+}
+
+/// Whether a constant moment of magnitude `m` (in the drive sense `sense`) lifts the unbalance
+/// over the top from rest within `t_max`.
+pub fn half_turn_succeeds(params: Params, settings: Settings, m: f64, sense: f64, t_max: f64) -> Result<bool, ScenarioError> {
+    let mut sim = Simulator::new(params, settings)?;
+    // The unbalance hangs at phi + beta = −pi/2; over the top is half a turn on.
+    let top = -std::f64::consts::FRAC_PI_2 - params.beta + sense * std::f64::consts::PI;
+    let step = 1e-3;
+    while sim.time() < t_max {
+        sim.step(step, &crate::Inputs::held(sense * m))?;
+        if (sim.outputs().phi - top) * sense >= 0.0 {
+            return Ok(true);
+        }
+    }
+    Ok(false)
+}
+
+/// The minimal constant moment that performs the first half-turn, by bisection to `resolution`.
+pub fn minimal_half_turn_moment(params: Params, settings: Settings, sense: f64, resolution: f64) -> Result<f64, ScenarioError> {
+    let static_moment = params.m_n * params.g * params.e;
+    let (mut lo, mut hi) = (0.5 * static_moment, 1.2 * static_moment + params.m_r);
+    while hi - lo > resolution {
+        let mid = 0.5 * (lo + hi);
+        if half_turn_succeeds(params, settings, mid, sense, 10.0)? {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    Ok(hi)
+}
