@@ -5,10 +5,9 @@ use nalgebra::{Matrix4, Vector4};
 
 use crate::model::Model;
 
-/// The symmetric mass matrix `A(phi)`.
-pub fn mass_matrix(m: &Model, phi: f64) -> Matrix4<f64> {
+/// The symmetric mass matrix `A(phi)`, from `(sin(phi), cos(phi))`.
+pub fn mass_matrix(m: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
     let p = &m.p;
-    let (s, c) = phi.sin_cos();
     let mt = p.m_o + p.m_n;
     let (mne_s, mne_c) = (p.m_n * p.e * s, p.m_n * p.e * c);
     let mnh = p.m_n * p.h_o;
@@ -33,10 +32,10 @@ pub struct BodyLoads {
     pub q_y: f64,
 }
 
-/// The vector `b` without the feed's forces (those enter through the sieve's Jacobians).
-pub fn b_vector(m: &Model, phi: f64, phid: f64, loads: &BodyLoads) -> Vector4<f64> {
+/// The vector `b` without the feed's forces (those enter through the sieve's Jacobians),
+/// from `(sin(phi), cos(phi))`.
+pub fn b_vector(m: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads) -> Vector4<f64> {
     let p = &m.p;
-    let (s, c) = phi.sin_cos();
     let mt = p.m_o + p.m_n;
     let centrifugal = p.m_n * p.e * phid * phid;
     let gx = p.g * m.sin_beta;
@@ -44,14 +43,44 @@ pub fn b_vector(m: &Model, phi: f64, phid: f64, loads: &BodyLoads) -> Vector4<f6
         mt * gx - centrifugal * c + loads.rope[0] + loads.q_x,
         -mt * p.g * m.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
         p.h_o * (p.m_n * gx - centrifugal * c) + loads.m_o + loads.rope[2],
-        loads.m - loads.m_o - p.m_n * p.g * p.e * (phi + p.beta).cos(),
+        // cos(phi + beta), expanded to save a second cosine.
+        loads.m - loads.m_o - p.m_n * p.g * p.e * (c * m.cos_beta - s * m.sin_beta),
     )
 }
 
+/// Solves `a·x = b` by elimination without pivoting: `a` is the mass matrix (symmetric,
+/// positive definite) plus the feed's smaller added-mass and friction terms. `None` when a
+/// pivot is not clearly positive, for the caller to fall back on a pivoting solver.
+pub fn solve_unpivoted(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64>> {
+    let mut u = *a;
+    let mut x = *b;
+    for k in 0..4 {
+        let pivot = u[(k, k)];
+        if !(pivot > 1e-12 * a[(k, k)].abs().max(1e-300)) {
+            return None;
+        }
+        let inv = 1.0 / pivot;
+        for r in k + 1..4 {
+            let f = u[(r, k)] * inv;
+            for c in k + 1..4 {
+                u[(r, c)] -= f * u[(k, c)];
+            }
+            x[r] -= f * x[k];
+        }
+    }
+    for k in (0..4).rev() {
+        let mut v = x[k];
+        for c in k + 1..4 {
+            v -= u[(k, c)] * x[c];
+        }
+        x[k] = v / u[(k, k)];
+    }
+    Some(x)
+}
+
 /// `P_x`, `P_y`: the vibrator's interaction force on the body, recovered from eq. 2d, 2e.
-pub fn interaction_force(m: &Model, phi: f64, phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
+pub fn interaction_force(m: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
     let p = &m.p;
-    let (s, c) = phi.sin_cos();
     let e = p.e;
     [
         p.m_n * p.g * m.sin_beta

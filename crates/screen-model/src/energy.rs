@@ -12,7 +12,7 @@ pub fn mechanical(m: &Model, y: &State) -> f64 {
     let p = &m.p;
     let (sb, cb) = (m.sin_beta, m.cos_beta);
     let qd = Vector4::new(y[X + RATE], y[Y + RATE], y[ALPHA + RATE], y[PHI + RATE]);
-    let mut kinetic = 0.5 * qd.dot(&(mass_matrix(m, y[PHI]) * qd));
+    let mut kinetic = 0.5 * qd.dot(&(mass_matrix(m, y[PHI].sin_cos()) * qd));
     let height = |x: f64, yn: f64| yn * cb - x * sb;
     let (x_n, y_n) = (y[X] + y[ALPHA] * p.h_o - p.e * y[PHI].cos(), y[Y] + p.e * y[PHI].sin());
     let mut gravity = p.g * (p.m_o * height(y[X], y[Y]) + p.m_n * height(x_n, y_n));

@@ -15,6 +15,9 @@ pub struct Model {
     pub m_elem: f64,
     /// `M_i = Σ_j m_ij`: mass of one feed layer, kg.
     pub m_layer: f64,
+    /// `1/(n·m_ij)` and `1/(n·M_i)` for blocks of n = 1..4 elements or layers, 1/kg.
+    pub inv_elem_mass: [f64; 4],
+    pub inv_layer_mass: [f64; 4],
     /// `p_j`: lever of feed column j about `c_o`, m.
     pub lever: [f64; 4],
     /// Velocity hysteresis of the switching functions, m/s or rad/s.
@@ -36,6 +39,8 @@ impl Model {
             s0: p.m() * p.g / (2.0 * p.k),
             m_elem,
             m_layer: 4.0 * m_elem,
+            inv_elem_mass: [1.0, 2.0, 3.0, 4.0].map(|n| 1.0 / (n * m_elem)),
+            inv_layer_mass: [1.0, 2.0, 3.0, 4.0].map(|n| 1.0 / (n * 4.0 * m_elem)),
             lever: p.p(),
             eps_v: 1e-10,
             eps_f: 1e-7 * m_elem * p.g,

@@ -42,7 +42,7 @@ pub struct Outputs {
 
 impl Outputs {
     pub fn new(m: &Model, y: &State, f: &Forces) -> Self {
-        let p = interaction_force(m, y[PHI], y[PHI + RATE], &f.qdd);
+        let p = interaction_force(m, y[PHI].sin_cos(), y[PHI + RATE], &f.qdd);
         let layer_x = [y[x_layer(0)], y[x_layer(1)], y[x_layer(2)], y[x_layer(3)]];
         Outputs {
             x: y[X],

@@ -9,7 +9,7 @@
 use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 
 use crate::affine::Affine;
-use crate::body::{b_vector, mass_matrix, BodyLoads};
+use crate::body::{b_vector, mass_matrix, solve_unpivoted, BodyLoads};
 use crate::laws::{bearing_moment, friction_force, impact_force, rope_tension, sgn};
 use crate::model::Model;
 use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
@@ -106,8 +106,9 @@ pub fn evaluate(
         q_x: load.q_x,
         q_y: load.q_y,
     };
-    let mut a = mass_matrix(m, phi);
-    let mut b = b_vector(m, phi, phid, &loads);
+    let trig = phi.sin_cos();
+    let mut a = mass_matrix(m, trig);
+    let mut b = b_vector(m, trig, phid, &loads);
 
     // Feed normal to the riddle: contact forces and element accelerations per column.
     let mut pen = [[0.0; LAYERS]; COLUMNS];
@@ -150,8 +151,7 @@ pub fn evaluate(
                 sieve
             } else {
                 force[j][lo] = Affine::constant(free_force(lo));
-                let mass = (hi - lo + 1) as f64 * m.m_elem;
-                (force[j][lo] - above) * (1.0 / mass) + -g_normal
+                (force[j][lo] - above) * m.inv_elem_mass[hi - lo] + -g_normal
             };
             let first_stuck = if on_sieve { lo } else { lo + 1 };
             for c in first_stuck..=hi {
@@ -201,8 +201,7 @@ pub fn evaluate(
             sieve_along
         } else {
             traction[lo] = normal[lo] * friction_force(p.mu, 1.0, slip_branch(lo));
-            let mass = (hi - lo + 1) as f64 * m.m_layer;
-            (traction[lo] - above) * (1.0 / mass) + g_along
+            (traction[lo] - above) * m.inv_layer_mass[hi - lo] + g_along
         };
         let first_stuck = if on_sieve { lo } else { lo + 1 };
         for c in first_stuck..=hi {
@@ -232,7 +231,7 @@ pub fn evaluate(
     let qdd = if held[0] || held[1] {
         solve_with_held_ropes(m, &a, &b, &rk, held, &mut s)
     } else {
-        a.lu().solve(&b).unwrap_or_else(|| Vector4::repeat(f64::NAN))
+        solve_unpivoted(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
     };
 
     // Derivatives.

@@ -58,11 +58,14 @@ pub struct Steady {
 pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64, window: f64) -> Result<Steady, ScenarioError> {
     let mut sim = Simulator::new(params, settings)?;
     let driven = |_: f64, omega: f64| drive(omega);
-    sim.step_driven(duration - window, driven)?;
-    let layers_before = sim.outputs().layer_x;
+    // The integrator's own work is counted over a window of uninterrupted steady operation
+    // before the measured one (sampling restarts the integrator at every sample).
+    sim.step_driven(duration - 2.0 * window, driven)?;
     let work_before = sim.stats();
-    let samples = record(&mut sim, window, &driven)?;
+    sim.step_driven(window, driven)?;
     let work = sim.stats();
+    let layers_before = sim.outputs().layer_x;
+    let samples = record(&mut sim, window, &driven)?;
     let layers_after = sim.outputs().layer_x;
     let a_x = amplitude_per_revolution(&samples, |s| s.x);
     let a_y = amplitude_per_revolution(&samples, |s| s.y);
@@ -149,8 +152,14 @@ pub fn half_turn_succeeds(params: Params, settings: Settings, m: f64, sense: f64
     let step = 1e-3;
     while sim.time() < t_max {
         sim.step(step, &crate::Inputs::held(sense * m))?;
-        if (sim.outputs().phi - top) * sense >= 0.0 {
+        let o = sim.outputs();
+        if (o.phi - top) * sense >= 0.0 {
             return Ok(true);
+        }
+        // Swinging back: with a constant moment the energy `E − M·phi` only decreases, so no
+        // later swing reaches further.
+        if o.omega * sense < 0.0 {
+            return Ok(false);
         }
     }
     Ok(false)

@@ -96,7 +96,7 @@ fn hold_ropes(m: &Model, y: &mut State, modes: &Modes) {
     let q = [y[X], y[Y], y[ALPHA]];
     let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
     let rk = ropes::kinematics(m, q, qd);
-    let Some(a_inv) = mass_matrix(m, y[PHI]).try_inverse() else { return };
+    let Some(a_inv) = mass_matrix(m, y[PHI].sin_cos()).try_inverse() else { return };
     // The held ropes' directions; a rope not held gets a unit row that leaves it alone.
     let mut n = [Vector4::zeros(); 2];
     let mut gram = Matrix2::identity();
