@@ -109,8 +109,9 @@ impl InductionMotor {
         self.rates(self.program.phase(t), x, omega, out);
     }
 
-    /// `dx/dt` under `phase`.
-    pub(crate) fn rates(&self, phase: Phase, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
+    /// `dx/dt` under `phase` (for an integrator that cuts its steps at the switching instants
+    /// and holds each segment's regime, see [`Program::phase_in_segment`]).
+    pub fn rates(&self, phase: Phase, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
         let m = &self.machine;
         let omega_r = m.pole_pairs() * omega;
         let v_s = self.stator_voltage(phase);
@@ -177,7 +178,7 @@ impl InductionMotor {
     }
 
     /// Puts the state on the open-stator manifold `i_s = 0` (the instant of disconnection).
-    pub(crate) fn open_stator(&self, psi: &mut [f64; 4]) {
+    pub fn open_stator(&self, psi: &mut [f64; 4]) {
         let k = self.machine.l_m / self.machine.l_r();
         psi[PSI_S_ALPHA] = k * psi[PSI_R_ALPHA];
         psi[PSI_S_BETA] = k * psi[PSI_R_BETA];

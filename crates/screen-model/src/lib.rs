@@ -13,6 +13,7 @@
 
 mod affine;
 pub mod body;
+pub mod coupled;
 pub mod energy;
 pub mod integrate;
 pub mod laws;

@@ -114,33 +114,75 @@ pub struct Transient {
 /// Sampling interval of the transient maxima, s.
 const TRANSIENT_SAMPLE: f64 = 5e-4;
 
+/// A machine with its drive, advanced by the scenarios.
+pub trait Drivetrain {
+    /// Advances by `h`; the drive's supply is on while `on`.
+    fn advance(&mut self, h: f64, on: bool) -> Result<(), StepError>;
+    fn outputs(&self) -> crate::Outputs;
+}
+
+/// The simulator with a static drive characteristic inside its integrator.
+pub struct WithCharacteristic<'a> {
+    pub sim: Simulator,
+    pub drive: Drive<'a>,
+}
+
+impl Drivetrain for WithCharacteristic<'_> {
+    fn advance(&mut self, h: f64, on: bool) -> Result<(), StepError> {
+        if on {
+            let drive = self.drive;
+            self.sim.step_driven(h, |_, omega| drive(omega))
+        } else {
+            self.sim.step(h, &Default::default())
+        }
+    }
+    fn outputs(&self) -> crate::Outputs {
+        self.sim.outputs()
+    }
+}
+
+impl Drivetrain for crate::coupled::CoupledRun {
+    /// The motor's own supply program switches it; `on` is the program's business here.
+    fn advance(&mut self, h: f64, _on: bool) -> Result<(), StepError> {
+        crate::coupled::CoupledRun::advance(self, h)
+    }
+    fn outputs(&self) -> crate::Outputs {
+        crate::coupled::CoupledRun::outputs(self).0
+    }
+}
+
 /// Kloss start-up from rest, supply off at `t_off`, coasting until `phid` changes sign
 /// (at most `t_max`).
 pub fn transient(params: Params, settings: Settings, drive: Drive, t_off: f64, t_max: f64) -> Result<Transient, ScenarioError> {
-    let mut sim = Simulator::new(params, settings)?;
-    let rest = sim.outputs();
-    let deviation = |sim: &Simulator| {
-        let o = sim.outputs();
-        [(o.x - rest.x).abs(), (o.y - rest.y).abs(), (o.alpha - rest.alpha).abs()]
-    };
+    let mut run = WithCharacteristic { sim: Simulator::new(params, settings)?, drive };
+    transient_of(&mut run, t_off, t_max)
+}
+
+/// Start-up, switch-off at `t_off` and coasting of any drivetrain from its rest state.
+pub fn transient_of(run: &mut dyn Drivetrain, t_off: f64, t_max: f64) -> Result<Transient, ScenarioError> {
+    let rest = run.outputs();
+    let deviation = |o: &crate::Outputs| [(o.x - rest.x).abs(), (o.y - rest.y).abs(), (o.alpha - rest.alpha).abs()];
     let mut start_up = [0.0f64; 3];
     let steps = (t_off / TRANSIENT_SAMPLE).round() as usize;
     for _ in 0..steps {
-        sim.step_driven(TRANSIENT_SAMPLE, |_, omega| drive(omega))?;
-        let d = deviation(&sim);
+        run.advance(TRANSIENT_SAMPLE, true)?;
+        let d = deviation(&run.outputs());
         (0..3).for_each(|k| start_up[k] = start_up[k].max(d[k]));
     }
     let mut coasting = [0.0f64; 3];
-    let sense = sim.outputs().omega.signum();
-    while sim.time() < t_max {
-        sim.step(TRANSIENT_SAMPLE, &Default::default())?;
-        let d = deviation(&sim);
+    let sense = run.outputs().omega.signum();
+    let mut t = steps as f64 * TRANSIENT_SAMPLE;
+    while t < t_max {
+        run.advance(TRANSIENT_SAMPLE, false)?;
+        t += TRANSIENT_SAMPLE;
+        let o = run.outputs();
+        let d = deviation(&o);
         (0..3).for_each(|k| coasting[k] = coasting[k].max(d[k]));
-        if sim.outputs().omega * sense <= 0.0 {
+        if o.omega * sense <= 0.0 {
             break;
         }
     }
-    Ok(Transient { start_up, coasting, coasting_time: sim.time() - t_off })
+    Ok(Transient { start_up, coasting, coasting_time: t - t_off })
 }
 
 /// Whether a constant moment of magnitude `m` (in the drive sense `sense`) lifts the unbalance

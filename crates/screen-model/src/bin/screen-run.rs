@@ -4,7 +4,7 @@
 //! ```text
 //! screen-run steady    [--unbalance 11|20] [--feed F] [method]
 //! screen-run paper     [method]           the ten steady cases beside the paper's numbers
-//! screen-run transient [--unbalance 11|20] [--feed F] [--t-off S] [method]
+//! screen-run transient [--unbalance 11|20] [--feed F] [--t-off S] [--drive dq] [method]
 //! screen-run half-turn [--unbalance 11|20] [--feed F] [--resistance]
 //! method: [--method events|rk4] [--tolerance T] [--max-step S] [--step S]
 //! ```
@@ -12,8 +12,9 @@
 use std::process::ExitCode;
 use std::time::Instant;
 
-use drives::Kloss;
-use screen_model::scenarios::{minimal_half_turn_moment, steady, transient};
+use drives::{InductionMotor, Kloss, Machine, Mains, Program};
+use screen_model::coupled::CoupledRun;
+use screen_model::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
 use screen_model::{Method, Params, Settings};
 
 /// The paper's steady results: unbalance, feed ratio, A_x, A_y, transport velocity.
@@ -106,7 +107,14 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             println!("wall {:.1} s", clock.elapsed().as_secs_f64());
         }
         "transient" => {
-            let t = transient(o.params, o.settings, &drive, o.t_off, o.t_off + 120.0)?;
+            let t = if args.iter().any(|a| a == "dq") {
+                let program = Program::direct_on_line(0.0, o.t_off);
+                let motor = InductionMotor::new(Machine::default(), Mains::default(), program)?;
+                let mut run = CoupledRun::new(o.params, o.settings, motor)?;
+                transient_of(&mut run, o.t_off, o.t_off + 120.0)?
+            } else {
+                transient(o.params, o.settings, &drive, o.t_off, o.t_off + 120.0)?
+            };
             println!("m_n = {} kg, feed = {}, supply off at {} s", o.params.m_n, o.params.feed_ratio, o.t_off);
             println!("start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad", t.start_up[0], t.start_up[1], t.start_up[2]);
             println!("coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad", t.coasting[0], t.coasting[1], t.coasting[2]);

@@ -1,0 +1,77 @@
+//! Benchmarks of the core: one right-hand side, and one simulated second of steady operation
+//! per integrator. Each simulated-second benchmark also prints its real-time factor.
+
+use std::hint::black_box;
+use std::time::Duration;
+
+use criterion::{criterion_group, criterion_main, Criterion};
+use drives::Kloss;
+use screen_model::modes::NG;
+use screen_model::rhs::{evaluate, Law};
+use screen_model::state::{Load, N};
+use screen_model::{Model, Params, Settings, Simulator};
+
+/// A simulator in steady operation: 8 s of Kloss start-up from rest.
+fn steady_state(p: Params, settings: Settings) -> Simulator {
+    let kloss = Kloss::default();
+    let mut sim = Simulator::new(p, settings).unwrap();
+    sim.step_driven(8.0, |_, w| kloss.moment(w)).unwrap();
+    sim
+}
+
+fn cases() -> Vec<(String, Params)> {
+    let mut out = Vec::new();
+    for base in [Params::throw_3_2(), Params::throw_5_4()] {
+        for feed in [0.001, 0.1, 0.2, 0.3, 0.4] {
+            out.push((format!("m_n {} feed {feed}", base.m_n), Params { feed_ratio: feed, ..base }));
+        }
+    }
+    out
+}
+
+fn rhs(c: &mut Criterion) {
+    let p = Params::throw_3_2();
+    let sim = steady_state(p, Settings::default());
+    let model = Model::new(p).unwrap();
+    let (y, modes) = (*sim.state(), *sim.modes());
+    let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
+    let load = Load { m: -20.0, q_x: 0.0, q_y: 0.0 };
+    c.bench_function("rhs modal", |b| {
+        b.iter(|| evaluate(&model, black_box(&y), Law::Modal(&modes), &load, &mut dy, &mut g))
+    });
+    c.bench_function("rhs literal", |b| b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g)));
+}
+
+fn simulated_second(c: &mut Criterion) {
+    let kloss = Kloss::default();
+    let mut group = c.benchmark_group("one simulated second");
+    group.sample_size(10).measurement_time(Duration::from_secs(5));
+    for (name, p) in cases() {
+        for (method, settings) in [("events", Settings::default()), ("rk4 1e-5", Settings::rk4(1e-5))] {
+            if method.starts_with("rk4") && p.feed_ratio != 0.2 {
+                continue;
+            }
+            let start = steady_state(p, settings);
+            let mut wall = Vec::new();
+            group.bench_function(format!("{method} {name}"), |b| {
+                b.iter_custom(|iters| {
+                    let t0 = std::time::Instant::now();
+                    for _ in 0..iters {
+                        let mut sim = start.clone();
+                        sim.step_driven(1.0, |_, w| kloss.moment(w)).unwrap();
+                        black_box(sim.state());
+                    }
+                    let d = t0.elapsed();
+                    wall.push(d.as_secs_f64() / iters as f64);
+                    d
+                })
+            });
+            wall.sort_by(f64::total_cmp);
+            println!("real-time factor, {method} {name}: {:.0}", 1.0 / wall[wall.len() / 2]);
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, rhs, simulated_second);
+criterion_main!(benches);
