@@ -56,7 +56,7 @@ pub fn solve_unpivoted(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64
     let mut x = *b;
     for k in 0..4 {
         let pivot = u[(k, k)];
-        if !(pivot > 1e-12 * a[(k, k)].abs().max(1e-300)) {
+        if pivot.is_nan() || pivot <= 1e-12 * a[(k, k)].abs().max(1e-300) {
             return None;
         }
         let inv = 1.0 / pivot;

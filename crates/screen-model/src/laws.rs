@@ -19,17 +19,28 @@ pub fn sgn(v: f64) -> f64 {
 /// `branch` is `sgn` of the penetration rate: +1 compressing, −1 restoring.
 pub fn impact_force(d: f64, kc: f64, r: f64, branch: f64) -> f64 {
     if d > 0.0 {
-        kc * d * (1.0 - 0.5 * (1.0 - r * r) * (1.0 - branch))
+        impact_branch(d, kc, r, branch)
     } else {
         0.0
     }
+}
+
+/// The impact law's force on one branch, extended smoothly to `d ≤ 0`: what a mode that holds
+/// the contact closed applies (the mode ends where the gap opens).
+pub fn impact_branch(d: f64, kc: f64, r: f64, branch: f64) -> f64 {
+    kc * d * (1.0 - 0.5 * (1.0 - r * r) * (1.0 - branch))
 }
 
 /// Rope tension with hysteresis (eq. 6): `S_lin = k·(1 − psi/4·(1 − branch))·(s0 + f)`,
 /// and a rope cannot push: `S = max(S_lin, 0)`. `s0 = m·g/(2k)` is the static elongation,
 /// `branch` is `sgn` of the elongation rate.
 pub fn rope_tension(f: f64, s0: f64, k: f64, psi: f64, branch: f64) -> f64 {
-    (k * (1.0 - 0.25 * psi * (1.0 - branch)) * (s0 + f)).max(0.0)
+    rope_branch(f, s0, k, psi, branch).max(0.0)
+}
+
+/// `S_lin` of eq. 6: the tension of a taut rope on one branch of its hysteresis.
+pub fn rope_branch(f: f64, s0: f64, k: f64, psi: f64, branch: f64) -> f64 {
+    k * (1.0 - 0.25 * psi * (1.0 - branch)) * (s0 + f)
 }
 
 /// Coulomb friction on the upper body of an interface (eq. 17): `T = −mu·F·branch`,

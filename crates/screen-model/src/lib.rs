@@ -10,6 +10,8 @@
 //! - the stuck and stick modes and their switching: [`modes`], [`switching`]
 //! - the rest state: [`rest`]; energy: [`energy`]
 #![forbid(unsafe_code)]
+// The kernels index states, stages and columns the way the equations do.
+#![allow(clippy::needless_range_loop)]
 
 mod affine;
 pub mod body;

@@ -245,7 +245,8 @@ mod tests {
 
     #[test]
     fn bad_values_name_the_parameter() {
-        let cases: [(fn(&mut Params), &str); 6] = [
+        type Spoil = fn(&mut Params);
+        let cases: [(Spoil, &str); 6] = [
             (|p| p.m_o = -1.0, "m_o"),
             (|p| p.k = 0.0, "k"),
             (|p| p.feed_ratio = 1.5, "feed_ratio"),

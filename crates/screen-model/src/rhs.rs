@@ -10,7 +10,7 @@ use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 
 use crate::affine::Affine;
 use crate::body::{b_vector, mass_matrix, solve_unpivoted, BodyLoads};
-use crate::laws::{bearing_moment, friction_force, impact_force, rope_tension, sgn};
+use crate::laws::{bearing_moment, friction_force, impact_branch, impact_force, rope_branch, rope_tension, sgn};
 use crate::model::Model;
 use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
 use crate::ropes;
@@ -87,14 +87,14 @@ pub fn evaluate(
     let held = modes.map_or([false; 2], |md| md.rope.map(|r| r == Rope::Held));
     let mut s = [0.0; 2];
     for i in 0..2 {
-        let branch = match modes.map(|md| md.rope[i]) {
-            None => sgn(rk.fd[i]),
-            Some(Rope::Loading) => 1.0,
-            Some(Rope::Unloading) => -1.0,
+        s[i] = match modes.map(|md| (md.rope[i], md.rope_taut[i])) {
+            None => rope_tension(rk.f[i], m.s0, p.k, p.psi, sgn(rk.fd[i])),
+            Some((_, false)) => 0.0,
+            Some((Rope::Loading, true)) => rope_branch(rk.f[i], m.s0, p.k, p.psi, 1.0),
+            Some((Rope::Unloading, true)) => rope_branch(rk.f[i], m.s0, p.k, p.psi, -1.0),
             // A held rope's tension is the constraint's, found with the accelerations.
-            Some(Rope::Held) => continue,
+            Some((Rope::Held, true)) => 0.0,
         };
-        s[i] = rope_tension(rk.f[i], m.s0, p.k, p.psi, branch);
     }
     let rel = phid - qd[2];
     let bearing_branch = modes.map_or(sgn(rel), |md| f64::from(md.bearing));
@@ -128,14 +128,13 @@ pub fn evaluate(
         }
         let stuck = |c: usize| modes.is_some_and(|md| md.contact[j][c] == Contact::Stuck);
         let free_force = |c: usize| {
-            let kc = m.contact_stiffness(c);
-            let branch = match modes.map(|md| md.contact[j][c]) {
-                None => sgn(pen_rate[j][c]),
-                Some(Contact::Compressing) => 1.0,
-                Some(Contact::Restoring) => -1.0,
-                Some(_) => return 0.0,
-            };
-            impact_force(pen[j][c], kc, p.r, branch)
+            let (d, kc) = (pen[j][c], m.contact_stiffness(c));
+            match modes.map(|md| md.contact[j][c]) {
+                None => impact_force(d, kc, p.r, sgn(pen_rate[j][c])),
+                Some(Contact::Compressing) => impact_branch(d, kc, p.r, 1.0),
+                Some(Contact::Restoring) => impact_branch(d, kc, p.r, -1.0),
+                Some(_) => 0.0,
+            }
         };
         let sieve = Affine::along([0.0, 1.0, lever, 0.0]);
         let mut above = Affine::ZERO;
@@ -247,7 +246,9 @@ pub fn evaluate(
             dy[yd_elem(i, j)] = elem_acc[j][i].at(&qdd);
             let f = force[j][i].at(&qdd);
             forces[j][i] = f;
-            let spring = m.contact_stiffness(i) * pen[j][i].max(0.0);
+            // The spring's own force: what the contact would store; none while it is free.
+            let engaged = modes.map_or(pen[j][i] > 0.0, |md| md.contact[j][i] != Contact::Free);
+            let spring = if engaged { m.contact_stiffness(i) * pen[j][i] } else { 0.0 };
             impact_loss += (f - spring) * pen_rate[j][i];
         }
     }
@@ -261,9 +262,8 @@ pub fn evaluate(
     }
     dy[W_DRIVE] = load.m * phid;
     dy[D_BEARING] = m_o * rel;
-    dy[D_ROPE] = (0..2)
-        .map(|i| (s[i] - p.k * (m.s0 + rk.f[i]).max(0.0)) * rk.fd[i])
-        .sum();
+    let taut = |i: usize| modes.map_or(m.s0 + rk.f[i] > 0.0, |md| md.rope_taut[i]);
+    dy[D_ROPE] = (0..2).filter(|&i| taut(i)).map(|i| (s[i] - p.k * (m.s0 + rk.f[i])) * rk.fd[i]).sum();
     dy[D_IMPACT] = impact_loss;
     dy[D_FRICTION] = friction_loss;
 

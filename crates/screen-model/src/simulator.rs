@@ -80,14 +80,15 @@ impl Integrator {
     }
 }
 
-/// What one step changes, kept to restore it when the step fails.
+/// What a step changes: kept to restore it when the step fails, and read from snapshots.
 #[derive(Clone, Copy)]
-struct Checkpoint {
-    t: f64,
-    y: State,
-    modes: Modes,
-    h: f64,
-    stats: Stats,
+pub(crate) struct Checkpoint {
+    pub t: f64,
+    pub y: State,
+    pub modes: Modes,
+    /// The step the event integrator proposes next.
+    pub h: f64,
+    pub stats: Stats,
 }
 
 #[derive(Clone, Debug)]
@@ -193,8 +194,13 @@ impl Simulator {
         })
     }
 
+    /// Sets the inputs the outputs are computed with, as an importer does between steps.
+    pub fn set_inputs(&mut self, inputs: &Inputs) {
+        self.inputs = *inputs;
+    }
+
     /// The outputs at the current state, with the inputs as they stand at the end of the
-    /// last step.
+    /// last step or as last set.
     pub fn outputs(&self) -> Outputs {
         let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
         let law = match self.settings.friction {
@@ -205,7 +211,7 @@ impl Simulator {
         Outputs::new(&self.model, &self.y, &forces)
     }
 
-    fn checkpoint(&self) -> Checkpoint {
+    pub(crate) fn checkpoint(&self) -> Checkpoint {
         let (h, stats) = match &self.integrator {
             Integrator::Events(i) => (i.h, i.stats),
             Integrator::Rk4(i) => (i.step, i.stats),
@@ -226,24 +232,18 @@ impl Simulator {
         }
     }
 
-    /// The step the event integrator proposes next (part of the state that makes a
-    /// continuation reproducible).
-    pub(crate) fn proposed_step(&self) -> f64 {
-        match &self.integrator {
-            Integrator::Events(i) => i.h,
-            Integrator::Rk4(i) => i.step,
-        }
-    }
-
-    pub(crate) fn rebuild(model: Model, settings: Settings, t: f64, y: State, modes: Modes, inputs: Inputs, h: f64, stats: Stats) -> Self {
-        let mut integrator = Integrator::new(&settings);
-        match &mut integrator {
-            Integrator::Events(i) => {
-                i.h = h;
-                i.stats = stats;
-            }
-            Integrator::Rk4(i) => i.stats = stats,
-        }
-        Simulator { model, settings, t, y, modes, inputs, integrator, scale: error_scale() }
+    pub(crate) fn rebuild(model: Model, settings: Settings, inputs: Inputs, c: &Checkpoint) -> Self {
+        let mut sim = Simulator {
+            model,
+            settings,
+            t: c.t,
+            y: c.y,
+            modes: c.modes,
+            inputs,
+            integrator: Integrator::new(&settings),
+            scale: error_scale(),
+        };
+        sim.restore(c);
+        sim
     }
 }

@@ -12,7 +12,7 @@ use crate::model::Model;
 use crate::modes::Modes;
 use crate::params::Params;
 use crate::settings::{FrictionLaw, Method, Settings};
-use crate::simulator::Simulator;
+use crate::simulator::{Checkpoint, Simulator};
 use crate::state::{Inputs, N};
 
 const MAGIC: &[u8; 4] = b"SSCR";
@@ -90,8 +90,9 @@ impl Simulator {
         values.iter().chain(self.y.iter()).for_each(|&v| put(v));
         out.extend_from_slice(&self.modes.to_bytes());
         let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
-        [i.m, i.q_x, i.q_y, i.m_rate, i.q_x_rate, i.q_y_rate, self.proposed_step()].iter().for_each(|&v| put(v));
-        let st = self.stats();
+        let c = self.checkpoint();
+        [i.m, i.q_x, i.q_y, i.m_rate, i.q_x_rate, i.q_y_rate, c.h].iter().for_each(|&v| put(v));
+        let st = c.stats;
         for c in [st.rhs_evals, st.steps, st.rejected, st.events] {
             out.extend_from_slice(&c.to_le_bytes());
         }
@@ -135,7 +136,7 @@ impl Simulator {
         if !(t.is_finite() && h > 0.0 && y.iter().all(|v| v.is_finite())) {
             return Err(SnapshotError::Invalid("non-finite time, step or state".into()));
         }
-        *self = Simulator::rebuild(model, settings, t, y, modes, inputs, h, stats);
+        *self = Simulator::rebuild(model, settings, inputs, &Checkpoint { t, y, modes, h, stats });
         Ok(())
     }
 }

@@ -88,16 +88,23 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
         self.stats.rhs_evals += 1;
         while *t < t_end {
+            let remaining = t_end - *t;
+            // A remainder of a few ulps (a master's jittery grid) is no step: land on the end.
+            if remaining <= 1e-12 * t_end.abs().max(1.0) {
+                *t = t_end;
+                break;
+            }
             let mut h = self.h.min(self.max_step);
-            let last = h >= t_end - *t;
+            // Stretch a step that would leave a sliver to the end, shrink none.
+            let last = h >= remaining * (1.0 - 1e-3);
             if last {
-                h = t_end - *t;
+                h = remaining;
             }
             if h <= 1e-15 * t.abs().max(1.0) {
                 return Err(Failure::StepTooSmall { t: *t, h });
             }
             let err = self.attempt(sys, *t, y, modes, h);
-            if !(err <= 1.0) {
+            if err.is_nan() || err > 1.0 {
                 // Also for a NaN error: shrink and retry, until the step is too small.
                 let factor = if err.is_finite() { (0.9 * err.powf(-0.2)).max(0.2) } else { 0.1 };
                 self.h = h * factor;
