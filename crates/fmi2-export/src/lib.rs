@@ -1,0 +1,29 @@
+#![doc = include_str!("../README.md")]
+#![deny(unsafe_op_in_unsafe_fn)]
+#![warn(clippy::undocumented_unsafe_blocks)]
+
+mod bytes;
+pub mod c_types;
+mod clock;
+#[cfg(feature = "codegen")]
+pub mod codegen;
+mod error;
+mod export;
+#[doc(hidden)]
+pub mod ffi;
+mod fmu_state;
+mod hash;
+mod instance;
+mod logger;
+mod model;
+mod state;
+mod status;
+mod variables;
+
+pub use bytes::{ReadError, Reader, Writer};
+pub use error::CallError;
+pub use logger::Category;
+pub use model::{Model, Unsupported};
+pub use state::{Function, State, States};
+pub use status::Status;
+pub use variables::{Capabilities, Causality, Description, Kind, Start, Variable};

@@ -1,0 +1,296 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The FMI interface of the SuspendedScreen FMU: the one source of truth for its variables.
+     build.rs derives the value references, start values and settable states from this file and
+     replaces the guid placeholder with a hash of this file's text (see crates/fmi2-export/README.md). -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="SuspendedScreen"
+  guid="@GUID@"
+  description="Suspended vibrating screen with a layered feed: a riddle on two ropes with springs, driven by an unbalanced vibrator; four feed layers of four columns on the sieve with impact contacts and stick-slip friction"
+  version="0.1.0"
+  generationTool="suspended-screen build.rs"
+  variableNamingConvention="flat"
+  numberOfEventIndicators="0">
+
+  <CoSimulation
+    modelIdentifier="SuspendedScreen"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="J"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.m.s2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/></Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/></Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Integrator">
+      <Enumeration>
+        <Item name="events" value="1" description="adaptive Runge-Kutta with located switching events and stick modes (accurate)"/>
+        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta of step rk4_step (first order across switches; for comparison)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Mode changes of the instance: instantiation, initialization, termination, reset, restored states"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error, with the function, the state and the offending values"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal: an internal failure of the FMU"/>
+    <Category name="logCalls" description="Every call of an FMI function"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+
+  <ModelVariables>
+    <!-- inputs -->
+    <ScalarVariable name="M" valueReference="1" causality="input" variability="continuous" description="M: drive moment on the vibrator, positive in the sense of phi (the default drive sense is negative)">
+      <Real unit="N.m" start="0" min="-10000" max="10000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_x" valueReference="2" causality="input" variability="continuous" description="Q_x: feeding/discharge force on the body along the riddle, positive down the slope">
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="Q_y" valueReference="3" causality="input" variability="continuous" description="Q_y: feeding/discharge force on the body normal to the riddle, positive away from the ground">
+      <Real unit="N" start="0" min="-1000000" max="1000000"/>
+    </ScalarVariable>
+
+    <!-- outputs -->
+    <ScalarVariable name="x" valueReference="10" causality="output" variability="continuous" initial="calculated" description="x: displacement of the body's mass centre c_o along the riddle, positive down the slope, from the unloaded static balance point">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="11" causality="output" variability="continuous" initial="calculated" description="y: displacement of c_o normal to the riddle, positive away from the ground">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="12" causality="output" variability="continuous" initial="calculated" description="alpha: rotation of the body, positive clockwise">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="13" causality="output" variability="continuous" initial="calculated" description="phi: absolute angle of the vibrator's unbalance, positive clockwise">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="14" causality="output" variability="continuous" initial="calculated" description="omega: speed of the vibrator, d(phi)/dt">
+      <Real unit="rad/s" displayUnit="rpm"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_dot" valueReference="15" causality="output" variability="continuous" initial="calculated" description="x_dot: velocity of c_o along the riddle">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_dot" valueReference="16" causality="output" variability="continuous" initial="calculated" description="y_dot: velocity of c_o normal to the riddle">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_dot" valueReference="17" causality="output" variability="continuous" initial="calculated" description="alpha_dot: angular velocity of the body">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="S1" valueReference="18" causality="output" variability="continuous" initial="calculated" description="S1: force in rope 1 (attached at -a), with hysteresis, never negative (eq. 9)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="S2" valueReference="19" causality="output" variability="continuous" initial="calculated" description="S2: force in rope 2 (attached at +a), with hysteresis, never negative (eq. 9)">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="P" valueReference="20" causality="output" variability="continuous" initial="calculated" description="P: bearing load, the magnitude of the force (P_x, P_y) between vibrator and body">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_sieve" valueReference="21" causality="output" variability="continuous" initial="calculated" description="F_sieve: normal force of the feed on the sieve, the sum of F0_j over the four columns">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_transport" valueReference="22" causality="output" variability="continuous" initial="calculated" description="v_transport: transport velocity of the feed, the mean velocity of the four layers along the riddle, positive down the slope">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_layer1" valueReference="23" causality="output" variability="continuous" initial="calculated" description="x_1: displacement of feed layer 1 (on the sieve) along the riddle">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_layer2" valueReference="24" causality="output" variability="continuous" initial="calculated" description="x_2: displacement of feed layer 2 along the riddle">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_layer3" valueReference="25" causality="output" variability="continuous" initial="calculated" description="x_3: displacement of feed layer 3 along the riddle">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_layer4" valueReference="26" causality="output" variability="continuous" initial="calculated" description="x_4: displacement of feed layer 4 (the top) along the riddle">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_mech" valueReference="27" causality="output" variability="continuous" initial="calculated" description="E_mech: mechanical energy of the machine and its feed (kinetic, gravitational, elastic)">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="W_drive" valueReference="28" causality="output" variability="continuous" initial="calculated" description="W_drive: work done by the drive moment M since the start">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_bearing" valueReference="29" causality="output" variability="continuous" initial="calculated" description="D_bearing: energy dissipated by the bearing resistance M_o since the start">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_rope" valueReference="30" causality="output" variability="continuous" initial="calculated" description="D_rope: energy dissipated by the rope springs' hysteresis since the start">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_impact" valueReference="31" causality="output" variability="continuous" initial="calculated" description="D_impact: energy dissipated by the feed's impacts since the start">
+      <Real unit="J"/>
+    </ScalarVariable>
+    <ScalarVariable name="D_friction" valueReference="32" causality="output" variability="continuous" initial="calculated" description="D_friction: energy dissipated by the feed's friction since the start">
+      <Real unit="J"/>
+    </ScalarVariable>
+
+    <!-- parameters of the machine (MODEL.md, Parameters and defaults; case "throw 3.2") -->
+    <ScalarVariable name="m_o" valueReference="100" causality="parameter" variability="fixed" description="m_o: mass of the body (riddle) without the unbalance">
+      <Real unit="kg" start="400"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_co" valueReference="101" causality="parameter" variability="fixed" description="J_co: central moment of inertia of the body">
+      <Real unit="kg.m2" start="150"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_n" valueReference="102" causality="parameter" variability="fixed" description="m_n: unbalanced mass of the vibrator (11 kg: throw 3.2; 20 kg: throw 5.4)">
+      <Real unit="kg" start="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="e" valueReference="103" causality="parameter" variability="fixed" description="e: eccentricity of the unbalance">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="J_cn" valueReference="104" causality="parameter" variability="fixed" description="J_cn: central moment of inertia of the unbalance with rotor and coupling (assumed: 0.09 + 0.3 m_n e^2)">
+      <Real unit="kg.m2" start="0.123"/>
+    </ScalarVariable>
+    <ScalarVariable name="H_o" valueReference="105" causality="parameter" variability="fixed" description="H_o: height of the vibrator axis above the mass centre c_o">
+      <Real unit="m" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="h" valueReference="106" causality="parameter" variability="fixed" description="h: height of the rope attachments above c_o">
+      <Real unit="m" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="107" causality="parameter" variability="fixed" description="a: half distance between the rope attachments along the riddle">
+      <Real unit="m" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="k" valueReference="108" causality="parameter" variability="fixed" description="k: stiffness of each rope spring">
+      <Real unit="N/m" start="87600"/>
+    </ScalarVariable>
+    <ScalarVariable name="l1" valueReference="109" causality="parameter" variability="fixed" description="l1: length of rope 1 at the static balance point">
+      <Real unit="m" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="l2" valueReference="110" causality="parameter" variability="fixed" description="l2: length of rope 2 at the static balance point">
+      <Real unit="m" start="0.85"/>
+    </ScalarVariable>
+    <ScalarVariable name="beta" valueReference="111" causality="parameter" variability="fixed" description="beta: inclination of the riddle to the horizontal (assumed 15 deg; below atan(mu))">
+      <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="112" causality="parameter" variability="fixed" description="psi: hysteresis (absorption) coefficient of the rope springs (assumed)">
+      <Real unit="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="c" valueReference="113" causality="parameter" variability="fixed" description="c: bearing resistance coefficient of eq. 2g (assumed)">
+      <Real unit="N.m.s2" start="0.00023"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_r" valueReference="114" causality="parameter" variability="fixed" description="M_r: constant part of the bearing resistance (0.2 or 0.3 for the first-half-turn study)">
+      <Real unit="N.m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="feed_ratio" valueReference="115" causality="parameter" variability="fixed" description="feed_ratio: feed mass as a fraction of m_o, split evenly over 16 elements">
+      <Real unit="1" start="0.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="k0" valueReference="116" causality="parameter" variability="fixed" description="k0: contact stiffness between the sieve and feed layer 1">
+      <Real unit="N/m" start="10000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="k1" valueReference="117" causality="parameter" variability="fixed" description="k1: contact stiffness between neighbouring feed layers">
+      <Real unit="N/m" start="10000000"/>
+    </ScalarVariable>
+    <ScalarVariable name="R" valueReference="118" causality="parameter" variability="fixed" description="R: coefficient of restitution of the impact law (0: plastic)">
+      <Real unit="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mu" valueReference="119" causality="parameter" variability="fixed" description="mu: Coulomb friction coefficient of the feed">
+      <Real unit="1" start="0.4"/>
+    </ScalarVariable>
+    <ScalarVariable name="d1" valueReference="120" causality="parameter" variability="fixed" description="d1: distance of the inner feed columns from c_o along the riddle (assumed)">
+      <Real unit="m" start="0.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="d2" valueReference="121" causality="parameter" variability="fixed" description="d2: distance of the outer feed columns from c_o along the riddle (assumed)">
+      <Real unit="m" start="0.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="w" valueReference="122" causality="parameter" variability="fixed" description="w: depth of the sieve surface below c_o (assumed)">
+      <Real unit="m" start="0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="g" valueReference="123" causality="parameter" variability="fixed" description="g: gravitational acceleration">
+      <Real unit="m/s2" start="9.81"/>
+    </ScalarVariable>
+
+    <!-- integrator settings -->
+    <ScalarVariable name="integrator" valueReference="200" causality="parameter" variability="fixed" description="integration method">
+      <Enumeration declaredType="Integrator" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tolerance" valueReference="201" causality="parameter" variability="fixed" description="local error tolerance of the events integrator (the tolerance argument of fmi2SetupExperiment is not used: a result depends on the variables only)">
+      <Real unit="1" start="1e-06"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_step" valueReference="202" causality="parameter" variability="fixed" description="largest internal step of the events integrator">
+      <Real unit="s" start="0.002"/>
+    </ScalarVariable>
+    <ScalarVariable name="rk4_step" valueReference="203" causality="parameter" variability="fixed" description="internal step of the rk4 integrator">
+      <Real unit="s" start="1e-05"/>
+    </ScalarVariable>
+    <ScalarVariable name="literal_friction" valueReference="204" causality="parameter" variability="fixed" description="true: the paper's literal Coulomb law with sgn(0) = 0 (cannot stick; for comparison); false: stick-slip friction">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

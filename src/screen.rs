@@ -1,0 +1,316 @@
+//! The screen model as an FMI model: its variables' values, and a simulator built from the
+//! parameters when initialization ends (or earlier, when an output is read in
+//! initialization mode).
+
+use crate::error::ScreenError;
+use crate::homes::{home, Home};
+use crate::variables::{Var, DESCRIPTION};
+use fmi2_export::{Description, Model, Reader, Unsupported, Writer};
+use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator};
+
+/// The values of the variables that are not outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Values {
+    params: Params,
+    settings: Settings,
+    inputs: Inputs,
+}
+
+pub struct Screen {
+    values: Values,
+    /// `None` until built, and again after a parameter changes.
+    simulator: Option<Simulator>,
+    /// The outputs of the simulator's current state, computed when first read.
+    outputs: Option<Outputs>,
+}
+
+/// The `integrator` enumeration of the modelDescription.
+fn method_code(method: Method) -> i32 {
+    match method {
+        Method::Events => 1,
+        Method::Rk4 => 2,
+    }
+}
+
+fn method_of(code: i32) -> Result<Method, ScreenError> {
+    match code {
+        1 => Ok(Method::Events),
+        2 => Ok(Method::Rk4),
+        _ => Err(ScreenError::Integrator(code)),
+    }
+}
+
+fn friction_of(literal: bool) -> FrictionLaw {
+    if literal {
+        FrictionLaw::Literal
+    } else {
+        FrictionLaw::Stick
+    }
+}
+
+impl Screen {
+    fn simulator(&mut self) -> Result<&mut Simulator, ScreenError> {
+        let simulator = match self.simulator.take() {
+            Some(s) => s,
+            None => Simulator::new(self.values.params, self.values.settings)?,
+        };
+        Ok(self.simulator.insert(simulator))
+    }
+
+    fn outputs(&mut self) -> Result<Outputs, ScreenError> {
+        if let Some(outputs) = self.outputs {
+            return Ok(outputs);
+        }
+        let inputs = self.values.inputs;
+        let simulator = self.simulator()?;
+        // Outputs with the inputs as set now, not as they were at the last step's end.
+        simulator.set_inputs(&inputs);
+        let outputs = simulator.outputs();
+        Ok(*self.outputs.insert(outputs))
+    }
+
+    /// A parameter or setting changed: the simulator must be built anew.
+    fn invalidate(&mut self) {
+        self.simulator = None;
+        self.outputs = None;
+    }
+
+    fn no_value(var: Var, kind: &'static str) -> ScreenError {
+        ScreenError::NoSuchValue { var, kind }
+    }
+}
+
+impl Model for Screen {
+    type Var = Var;
+    type Error = ScreenError;
+    const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
+
+    fn new() -> Self {
+        Screen { values: Values::default(), simulator: None, outputs: None }
+    }
+
+    fn get_real(&mut self, var: Var) -> Result<f64, ScreenError> {
+        let v = &mut self.values;
+        match home(var) {
+            Home::Param(field) => Ok(*field(&mut v.params)),
+            Home::Setting(field) => Ok(*field(&mut v.settings)),
+            Home::Input { value, .. } => Ok(*value(&mut v.inputs)),
+            Home::Output(field) => self.outputs().map(|o| field(&o)),
+            Home::Method | Home::LiteralFriction => Err(Self::no_value(var, "Real")),
+        }
+    }
+
+    fn set_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
+        let v = &mut self.values;
+        match home(var) {
+            Home::Param(field) => *field(&mut v.params) = x,
+            Home::Setting(field) => *field(&mut v.settings) = x,
+            Home::Input { value, .. } => {
+                *value(&mut v.inputs) = x;
+                self.outputs = None;
+                return Ok(());
+            }
+            Home::Output(_) | Home::Method | Home::LiteralFriction => return Err(Self::no_value(var, "settable Real")),
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
+        match home(var) {
+            Home::Method => Ok(method_code(self.values.settings.method)),
+            _ => Err(Self::no_value(var, "Integer")),
+        }
+    }
+
+    fn set_integer(&mut self, var: Var, i: i32) -> Result<(), ScreenError> {
+        match home(var) {
+            Home::Method => self.values.settings.method = method_of(i)?,
+            _ => return Err(Self::no_value(var, "Integer")),
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    fn get_boolean(&mut self, var: Var) -> Result<bool, ScreenError> {
+        match home(var) {
+            Home::LiteralFriction => Ok(self.values.settings.friction == FrictionLaw::Literal),
+            _ => Err(Self::no_value(var, "Boolean")),
+        }
+    }
+
+    fn set_boolean(&mut self, var: Var, b: bool) -> Result<(), ScreenError> {
+        match home(var) {
+            Home::LiteralFriction => self.values.settings.friction = friction_of(b),
+            _ => return Err(Self::no_value(var, "Boolean")),
+        }
+        self.invalidate();
+        Ok(())
+    }
+
+    /// First derivatives only: the inputs change linearly over a step.
+    fn set_real_input_derivative(&mut self, var: Var, order: i32, x: f64) -> Result<(), ScreenError> {
+        match home(var) {
+            Home::Input { rate, .. } if order == 1 => *rate(&mut self.values.inputs) = x,
+            Home::Input { .. } => return Err(Unsupported("input derivatives of order 2 and above").into()),
+            _ => return Err(Self::no_value(var, "input derivative")),
+        }
+        Ok(())
+    }
+
+    fn exit_initialization_mode(&mut self) -> Result<(), ScreenError> {
+        self.simulator().map(|_| ())
+    }
+
+    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ScreenError> {
+        let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
+        simulator.step(h, &self.values.inputs)?;
+        self.outputs = None;
+        Ok(())
+    }
+
+    /// Every non-output variable (in value-reference order), the input rates, then the
+    /// simulator's snapshot if there is one.
+    fn write_state(&self, out: &mut Vec<u8>) {
+        let mut v = self.values;
+        let mut w = Writer(out);
+        for variable in DESCRIPTION.variables {
+            match home(variable.var) {
+                Home::Param(field) => w.f64(*field(&mut v.params)),
+                Home::Setting(field) => w.f64(*field(&mut v.settings)),
+                Home::Input { value, rate } => {
+                    w.f64(*value(&mut v.inputs));
+                    w.f64(*rate(&mut v.inputs));
+                }
+                Home::Method => w.u32(method_code(v.settings.method) as u32),
+                Home::LiteralFriction => w.bool(v.settings.friction == FrictionLaw::Literal),
+                Home::Output(_) => {}
+            }
+        }
+        w.bool(self.simulator.is_some());
+        if let Some(simulator) = &self.simulator {
+            let mut snapshot = Vec::new();
+            simulator.write_snapshot(&mut snapshot);
+            w.bytes(&snapshot);
+        }
+    }
+
+    fn read_state(&mut self, bytes: &[u8]) -> Result<(), ScreenError> {
+        let mut v = Values::default();
+        let mut r = Reader::new(bytes);
+        for variable in DESCRIPTION.variables {
+            match home(variable.var) {
+                Home::Param(field) => *field(&mut v.params) = r.f64()?,
+                Home::Setting(field) => *field(&mut v.settings) = r.f64()?,
+                Home::Input { value, rate } => {
+                    *value(&mut v.inputs) = r.f64()?;
+                    *rate(&mut v.inputs) = r.f64()?;
+                }
+                Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
+                Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),
+                Home::Output(_) => {}
+            }
+        }
+        let snapshot = if r.bool()? { Some(r.bytes()?) } else { None };
+        r.finish()?;
+        // Changes only from here on, the fallible one first: a failure leaves the model as it was.
+        match (snapshot, &mut self.simulator) {
+            (Some(bytes), Some(simulator)) => simulator.read_snapshot(bytes)?,
+            (Some(bytes), None) => {
+                let mut simulator = Simulator::new(v.params, v.settings)?;
+                simulator.read_snapshot(bytes)?;
+                self.simulator = Some(simulator);
+            }
+            (None, _) => self.simulator = None,
+        }
+        self.values = v;
+        self.outputs = None;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn started() -> Screen {
+        let mut screen = Screen::new();
+        for v in DESCRIPTION.variables {
+            match v.start {
+                fmi2_export::Start::Real(x) => screen.set_real(v.var, x),
+                fmi2_export::Start::Integer(i) => screen.set_integer(v.var, i),
+                fmi2_export::Start::Boolean(b) => screen.set_boolean(v.var, b),
+                fmi2_export::Start::None => Ok(()),
+                fmi2_export::Start::String(_) => panic!("no String variables"),
+            }
+            .unwrap();
+        }
+        screen
+    }
+
+    #[test]
+    fn start_values_are_the_models_defaults() {
+        let screen = started();
+        assert_eq!(screen.values.params, Params::throw_3_2());
+        assert_eq!(screen.values.settings, Settings::default());
+        assert_eq!(screen.values.inputs, Inputs::default());
+    }
+
+    #[test]
+    fn every_named_parameter_has_its_variable() {
+        let mut screen = started();
+        for (symbol, value) in Params::throw_3_2().named() {
+            let v = DESCRIPTION.variables.iter().find(|v| v.name == symbol).expect(symbol);
+            assert_eq!(screen.get_real(v.var).unwrap(), value, "{symbol}");
+        }
+    }
+
+    #[test]
+    fn the_state_round_trips_before_and_after_initialization() {
+        let mut screen = started();
+        screen.set_real(Var::m_n, 20.0).unwrap();
+        screen.set_real(Var::M, -3.0).unwrap();
+        screen.set_real_input_derivative(Var::M, 1, 0.5).unwrap();
+        let mut before = Vec::new();
+        screen.write_state(&mut before);
+        screen.exit_initialization_mode().unwrap();
+        screen.do_step(0.0, 1e-3).unwrap();
+        let mut after = Vec::new();
+        screen.write_state(&mut after);
+
+        let mut other = Screen::new();
+        other.read_state(&after).unwrap();
+        let mut again = Vec::new();
+        other.write_state(&mut again);
+        assert_eq!(after, again);
+        other.read_state(&before).unwrap();
+        assert!(other.simulator.is_none());
+        assert_eq!(other.values.params.m_n, 20.0);
+        assert_eq!(other.values.inputs.m_rate, 0.5);
+    }
+
+    #[test]
+    fn bad_state_bytes_change_nothing() {
+        let mut screen = started();
+        screen.exit_initialization_mode().unwrap();
+        let mut good = Vec::new();
+        screen.write_state(&mut good);
+        for n in [0, 8, good.len() - 1] {
+            assert!(screen.read_state(&good[..n]).is_err(), "truncated to {n}");
+        }
+        let mut corrupt = good.clone();
+        let last = corrupt.len() - 1;
+        corrupt[last] ^= 1;
+        assert!(matches!(screen.read_state(&corrupt), Err(ScreenError::Snapshot(_))));
+        let mut now = Vec::new();
+        screen.write_state(&mut now);
+        assert_eq!(now, good);
+    }
+
+    #[test]
+    fn an_unknown_integrator_is_named() {
+        let mut screen = started();
+        let e = screen.set_integer(Var::integrator, 3).unwrap_err();
+        assert!(e.to_string().contains("integrator = 3"), "{e}");
+    }
+}
