@@ -1,0 +1,44 @@
+"""The measurements of MODEL.md ("Scenarios and how results are measured") on a Record."""
+
+import numpy as np
+
+
+def amplitude_per_revolution(t, phi, v):
+    """Median over complete vibrator revolutions of half the peak-to-peak of v, after
+    subtracting the straight line through its values at each revolution's start and end."""
+    rev = np.floor(phi / (2 * np.pi))
+    starts = np.nonzero(np.diff(rev))[0] + 1
+    amplitudes = []
+    for a, b in zip(starts[:-1], starts[1:]):
+        tt, vv = t[a : b + 1], v[a : b + 1]
+        line = vv[0] + (vv[-1] - vv[0]) * (tt - tt[0]) / (tt[-1] - tt[0])
+        d = vv - line
+        amplitudes.append(0.5 * (d.max() - d.min()))
+    return float(np.median(amplitudes)) if amplitudes else float("nan")
+
+
+def steady(record, window, g=9.81, beta=np.radians(15.0)):
+    """A_x, A_y, omega, k_p and the transport velocity over the last `window` seconds."""
+    t = record.column("t")
+    sel = t >= t[-1] - window - 1e-12
+    phi = record.column("phi")[sel]
+    a_x = amplitude_per_revolution(t[sel], phi, record.column("x")[sel])
+    a_y = amplitude_per_revolution(t[sel], phi, record.column("y")[sel])
+    omega = float(np.mean(record.column("omega")[sel]))
+    layers = [record.column(f"x_layer{i}")[sel] for i in range(1, 5)]
+    span = t[sel][-1] - t[sel][0]
+    v = float(np.mean([(x[-1] - x[0]) / span for x in layers]))
+    return {"A_x": a_x, "A_y": a_y, "omega": omega, "k_p": a_y * omega**2 / (g * np.cos(beta)), "v_transport": v}
+
+
+def transient(record, t_off):
+    """Maxima of |x - x0|, |y - y0|, |alpha - alpha0| in start-up and coasting; coasting time."""
+    t = record.column("t")
+    result = {}
+    for name in ("x", "y", "alpha"):
+        v = record.column(name)
+        dev = np.abs(v - v[0])
+        result[f"{name}_start_up"] = float(dev[t < t_off].max())
+        result[f"{name}_coasting"] = float(dev[t >= t_off].max())
+    result["coasting_time"] = float(t[-1] - t_off)
+    return result
