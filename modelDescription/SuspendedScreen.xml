@@ -148,6 +148,66 @@
     <ScalarVariable name="D_friction" valueReference="32" causality="output" variability="continuous" initial="calculated" description="D_friction: energy dissipated by the feed's friction since the start">
       <Real unit="J"/>
     </ScalarVariable>
+    <ScalarVariable name="y_11" valueReference="40" causality="output" variability="continuous" initial="calculated" description="y_11: normal displacement of feed element (layer 1, column 1) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_12" valueReference="41" causality="output" variability="continuous" initial="calculated" description="y_12: normal displacement of feed element (layer 1, column 2) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_13" valueReference="42" causality="output" variability="continuous" initial="calculated" description="y_13: normal displacement of feed element (layer 1, column 3) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_14" valueReference="43" causality="output" variability="continuous" initial="calculated" description="y_14: normal displacement of feed element (layer 1, column 4) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_21" valueReference="44" causality="output" variability="continuous" initial="calculated" description="y_21: normal displacement of feed element (layer 2, column 1) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_22" valueReference="45" causality="output" variability="continuous" initial="calculated" description="y_22: normal displacement of feed element (layer 2, column 2) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_23" valueReference="46" causality="output" variability="continuous" initial="calculated" description="y_23: normal displacement of feed element (layer 2, column 3) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_24" valueReference="47" causality="output" variability="continuous" initial="calculated" description="y_24: normal displacement of feed element (layer 2, column 4) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_31" valueReference="48" causality="output" variability="continuous" initial="calculated" description="y_31: normal displacement of feed element (layer 3, column 1) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_32" valueReference="49" causality="output" variability="continuous" initial="calculated" description="y_32: normal displacement of feed element (layer 3, column 2) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_33" valueReference="50" causality="output" variability="continuous" initial="calculated" description="y_33: normal displacement of feed element (layer 3, column 3) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_34" valueReference="51" causality="output" variability="continuous" initial="calculated" description="y_34: normal displacement of feed element (layer 3, column 4) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_41" valueReference="52" causality="output" variability="continuous" initial="calculated" description="y_41: normal displacement of feed element (layer 4, column 1) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_42" valueReference="53" causality="output" variability="continuous" initial="calculated" description="y_42: normal displacement of feed element (layer 4, column 2) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_43" valueReference="54" causality="output" variability="continuous" initial="calculated" description="y_43: normal displacement of feed element (layer 4, column 3) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_44" valueReference="55" causality="output" variability="continuous" initial="calculated" description="y_44: normal displacement of feed element (layer 4, column 4) from its resting place">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sieve1" valueReference="56" causality="output" variability="continuous" initial="calculated" description="y + p_1·alpha: normal displacement of the sieve under feed column 1">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sieve2" valueReference="57" causality="output" variability="continuous" initial="calculated" description="y + p_2·alpha: normal displacement of the sieve under feed column 2">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sieve3" valueReference="58" causality="output" variability="continuous" initial="calculated" description="y + p_3·alpha: normal displacement of the sieve under feed column 3">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_sieve4" valueReference="59" causality="output" variability="continuous" initial="calculated" description="y + p_4·alpha: normal displacement of the sieve under feed column 4">
+      <Real unit="m"/>
+    </ScalarVariable>
 
     <!-- parameters of the machine (MODEL.md, Parameters and defaults; case "throw 3.2") -->
     <ScalarVariable name="m_o" valueReference="100" causality="parameter" variability="fixed" description="m_o: mass of the body (riddle) without the unbalance">
@@ -266,6 +326,26 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4"/>
@@ -291,6 +371,26 @@
       <Unknown index="24"/>
       <Unknown index="25"/>
       <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

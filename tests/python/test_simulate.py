@@ -20,6 +20,9 @@ TOLERANCES = {
     "S1": 30.0, "S2": 30.0, "P": 10.0, "F_sieve": 80.0, "v_transport": 5e-3,
     "x_layer1": 1e-3, "x_layer2": 1e-3, "x_layer3": 1e-3, "x_layer4": 1e-3,
     "E_mech": 1.0, "W_drive": 1.0, "D_bearing": 1.0, "D_rope": 1.0, "D_impact": 1.0, "D_friction": 1.0,
+    # The feed elements fly a few millimetres above the sieve.
+    **{f"y_{i}{j}": 1e-4 for i in range(1, 5) for j in range(1, 5)},
+    **{f"y_sieve{j}": 3e-5 for j in range(1, 5)},
 }
 
 

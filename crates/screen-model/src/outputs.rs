@@ -29,6 +29,10 @@ pub struct Outputs {
     pub transport_velocity: f64,
     /// `x_i`: layer displacements along the riddle, m.
     pub layer_x: [f64; LAYERS],
+    /// `y_ij`: normal displacements of the feed elements, `[layer][column]`, m.
+    pub feed_y: [[f64; COLUMNS]; LAYERS],
+    /// `y + p_j·alpha`: normal displacement of the sieve under each column, m.
+    pub sieve_y: [f64; COLUMNS],
     /// Mechanical energy (kinetic, gravity, ropes, contacts), J.
     pub energy: f64,
     /// Work of the drive moment, J.
@@ -59,6 +63,8 @@ impl Outputs {
             sieve_force: f.sieve_normal,
             transport_velocity: (0..LAYERS).map(|i| y[xd_layer(i)]).sum::<f64>() / LAYERS as f64,
             layer_x,
+            feed_y: std::array::from_fn(|i| std::array::from_fn(|j| y[y_elem(i, j)])),
+            sieve_y: std::array::from_fn(|j| y[Y] + m.lever[j] * y[ALPHA]),
             energy: energy::mechanical(m, y),
             drive_work: y[W_DRIVE],
             bearing_loss: y[D_BEARING],
