@@ -39,7 +39,9 @@ fn rhs(c: &mut Criterion) {
     c.bench_function("rhs modal", |b| {
         b.iter(|| evaluate(&model, black_box(&y), Law::Modal(&modes), &load, &mut dy, &mut g))
     });
-    c.bench_function("rhs literal", |b| b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g)));
+    c.bench_function("rhs literal", |b| {
+        b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g))
+    });
 }
 
 fn simulated_second(c: &mut Criterion) {

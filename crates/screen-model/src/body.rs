@@ -12,10 +12,22 @@ pub fn mass_matrix(m: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
     let (mne_s, mne_c) = (p.m_n * p.e * s, p.m_n * p.e * c);
     let mnh = p.m_n * p.h_o;
     Matrix4::new(
-        mt, 0.0, mnh, mne_s, //
-        0.0, mt, 0.0, mne_c, //
-        mnh, 0.0, p.j_co + mnh * p.h_o, p.h_o * mne_s, //
-        mne_s, mne_c, p.h_o * mne_s, p.j_cn + p.m_n * p.e * p.e,
+        mt,
+        0.0,
+        mnh,
+        mne_s, //
+        0.0,
+        mt,
+        0.0,
+        mne_c, //
+        mnh,
+        0.0,
+        p.j_co + mnh * p.h_o,
+        p.h_o * mne_s, //
+        mne_s,
+        mne_c,
+        p.h_o * mne_s,
+        p.j_cn + p.m_n * p.e * p.e,
     )
 }
 
@@ -83,8 +95,7 @@ pub fn interaction_force(m: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vector4
     let p = &m.p;
     let e = p.e;
     [
-        p.m_n * p.g * m.sin_beta
-            - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
+        p.m_n * p.g * m.sin_beta - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
         -p.m_n * p.g * m.cos_beta - p.m_n * (qdd[1] + qdd[3] * e * c - phid * phid * e * s),
     ]
 }

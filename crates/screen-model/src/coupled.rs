@@ -56,10 +56,18 @@ impl Hybrid<NC, NG> for Coupled<'_> {
         dy[N..].copy_from_slice(&dpsi);
     }
 
-    fn resolve(&self, t: f64, y: &mut [f64; NC], modes: &mut Modes, dy: &mut [f64; NC], g: &mut [f64; NG]) -> Result<(), Failure> {
+    fn resolve(
+        &self,
+        t: f64,
+        y: &mut [f64; NC],
+        modes: &mut Modes,
+        dy: &mut [f64; NC],
+        g: &mut [f64; NG],
+    ) -> Result<(), Failure> {
         let (mut screen, psi) = Self::split(y);
         let mut d = [0.0; N];
-        resolve(self.model, t, &mut screen, modes, &self.load(&psi), &mut d, g).map_err(|e| Failure::Inconsistent { t: e.t })?;
+        resolve(self.model, t, &mut screen, modes, &self.load(&psi), &mut d, g)
+            .map_err(|e| Failure::Inconsistent { t: e.t })?;
         y[..N].copy_from_slice(&screen);
         self.eval(t, y, modes, dy, g);
         Ok(())

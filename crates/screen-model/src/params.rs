@@ -154,8 +154,34 @@ impl Params {
 
     /// The inverse of [`Params::named`].
     pub fn from_values(v: [f64; 24]) -> Self {
-        let [m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] = v;
-        Params { m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g }
+        let [m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] =
+            v;
+        Params {
+            m_o,
+            j_co,
+            m_n,
+            e,
+            j_cn,
+            h_o,
+            h,
+            a,
+            k,
+            l1,
+            l2,
+            beta,
+            psi,
+            c,
+            m_r,
+            feed_ratio,
+            k0,
+            k1,
+            r,
+            mu,
+            d1,
+            d2,
+            w,
+            g,
+        }
     }
 
     /// Checks that the parameters describe a machine; the first offending one is named.
@@ -185,14 +211,8 @@ impl Params {
                 return err(name, value, "must be positive");
             }
         }
-        let non_negative = [
-            ("H_o", self.h_o),
-            ("c", self.c),
-            ("M_r", self.m_r),
-            ("mu", self.mu),
-            ("d1", self.d1),
-            ("w", self.w),
-        ];
+        let non_negative =
+            [("H_o", self.h_o), ("c", self.c), ("M_r", self.m_r), ("mu", self.mu), ("d1", self.d1), ("w", self.w)];
         for (name, value) in non_negative {
             if value < 0.0 {
                 return err(name, value, "must not be negative");

@@ -63,14 +63,7 @@ pub const EPS_GAP: f64 = 1e-13;
 
 /// Evaluates `dy = f(y)` under the given laws and fills the switching functions `g` of the
 /// modes (positive while a mode holds; with the literal law, `g` is left as it is).
-pub fn evaluate(
-    m: &Model,
-    y: &State,
-    law: Law<'_>,
-    load: &Load,
-    dy: &mut State,
-    g: &mut [f64; NG],
-) -> Forces {
+pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State, g: &mut [f64; NG]) -> Forces {
     let p = &m.p;
     let modes = match law {
         Law::Modal(md) => Some(md),
@@ -99,13 +92,8 @@ pub fn evaluate(
     let rel = phid - qd[2];
     let bearing_branch = modes.map_or(sgn(rel), |md| f64::from(md.bearing));
     let m_o = bearing_moment(p.c, p.m_r, phid, bearing_branch);
-    let loads = BodyLoads {
-        rope: ropes::generalized_force(m, s, rk.delta),
-        m_o,
-        m: load.m,
-        q_x: load.q_x,
-        q_y: load.q_y,
-    };
+    let loads =
+        BodyLoads { rope: ropes::generalized_force(m, s, rk.delta), m_o, m: load.m, q_x: load.q_x, q_y: load.q_y };
     let trig = phi.sin_cos();
     let mut a = mass_matrix(m, trig);
     let mut b = b_vector(m, trig, phid, &loads);

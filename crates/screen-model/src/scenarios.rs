@@ -55,7 +55,13 @@ pub struct Steady {
 }
 
 /// Runs `duration` of the drive from rest; measures over the last `window` (MODEL.md: 12 s, 2 s).
-pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64, window: f64) -> Result<Steady, ScenarioError> {
+pub fn steady(
+    params: Params,
+    settings: Settings,
+    drive: Drive,
+    duration: f64,
+    window: f64,
+) -> Result<Steady, ScenarioError> {
     let mut sim = Simulator::new(params, settings)?;
     let driven = |_: f64, omega: f64| drive(omega);
     // The integrator's own work is counted over a window of uninterrupted steady operation
@@ -153,7 +159,13 @@ impl Drivetrain for crate::coupled::CoupledRun {
 
 /// Kloss start-up from rest, supply off at `t_off`, coasting until `phid` changes sign
 /// (at most `t_max`).
-pub fn transient(params: Params, settings: Settings, drive: Drive, t_off: f64, t_max: f64) -> Result<Transient, ScenarioError> {
+pub fn transient(
+    params: Params,
+    settings: Settings,
+    drive: Drive,
+    t_off: f64,
+    t_max: f64,
+) -> Result<Transient, ScenarioError> {
     let mut run = WithCharacteristic { sim: Simulator::new(params, settings)?, drive };
     transient_of(&mut run, t_off, t_max)
 }
@@ -187,7 +199,13 @@ pub fn transient_of(run: &mut dyn Drivetrain, t_off: f64, t_max: f64) -> Result<
 
 /// Whether a constant moment of magnitude `m` (in the drive sense `sense`) lifts the unbalance
 /// over the top from rest within `t_max`.
-pub fn half_turn_succeeds(params: Params, settings: Settings, m: f64, sense: f64, t_max: f64) -> Result<bool, ScenarioError> {
+pub fn half_turn_succeeds(
+    params: Params,
+    settings: Settings,
+    m: f64,
+    sense: f64,
+    t_max: f64,
+) -> Result<bool, ScenarioError> {
     let mut sim = Simulator::new(params, settings)?;
     // The unbalance hangs at phi + beta = −pi/2; over the top is half a turn on.
     let top = -std::f64::consts::FRAC_PI_2 - params.beta + sense * std::f64::consts::PI;
@@ -208,7 +226,12 @@ pub fn half_turn_succeeds(params: Params, settings: Settings, m: f64, sense: f64
 }
 
 /// The minimal constant moment that performs the first half-turn, by bisection to `resolution`.
-pub fn minimal_half_turn_moment(params: Params, settings: Settings, sense: f64, resolution: f64) -> Result<f64, ScenarioError> {
+pub fn minimal_half_turn_moment(
+    params: Params,
+    settings: Settings,
+    sense: f64,
+    resolution: f64,
+) -> Result<f64, ScenarioError> {
     let static_moment = params.m_n * params.g * params.e;
     let (mut lo, mut hi) = (0.5 * static_moment, 1.2 * static_moment + params.m_r);
     while hi - lo > resolution {

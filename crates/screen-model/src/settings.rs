@@ -35,7 +35,13 @@ pub struct Settings {
 
 impl Default for Settings {
     fn default() -> Self {
-        Settings { method: Method::Events, tolerance: 1e-6, max_step: 2e-3, rk4_step: 1e-5, friction: FrictionLaw::Stick }
+        Settings {
+            method: Method::Events,
+            tolerance: 1e-6,
+            max_step: 2e-3,
+            rk4_step: 1e-5,
+            friction: FrictionLaw::Stick,
+        }
     }
 }
 

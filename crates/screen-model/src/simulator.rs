@@ -12,6 +12,7 @@ use crate::rest::rest_state;
 use crate::rhs::{evaluate, Law};
 use crate::settings::{FrictionLaw, Method, Settings};
 use crate::state::*;
+use crate::switching::modes_from_rates;
 use crate::system::{error_scale, Driven, Excitation, Given, ScreenSystem};
 
 /// A parameter or setting that cannot be used.
@@ -138,10 +139,11 @@ impl Simulator {
         &self.y
     }
 
-    /// Replaces the state (for tests and studies that start elsewhere than at rest); the
-    /// modes are found anew at the next step.
+    /// Replaces the state (for tests and studies that start elsewhere than at rest): the modes
+    /// follow its rates, and the next step checks their forces.
     pub fn set_state(&mut self, y: State) {
         self.y = y;
+        modes_from_rates(&self.model, &self.y, &mut self.modes);
     }
 
     pub fn modes(&self) -> &Modes {

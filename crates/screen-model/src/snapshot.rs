@@ -128,7 +128,8 @@ impl Simulator {
         let mut y = [0.0; N];
         y.iter_mut().for_each(|v| *v = r.f64());
         let modes = Modes::from_bytes(&r.take()).ok_or_else(|| SnapshotError::Invalid("unknown mode".into()))?;
-        let inputs = Inputs { m: r.f64(), q_x: r.f64(), q_y: r.f64(), m_rate: r.f64(), q_x_rate: r.f64(), q_y_rate: r.f64() };
+        let inputs =
+            Inputs { m: r.f64(), q_x: r.f64(), q_y: r.f64(), m_rate: r.f64(), q_x_rate: r.f64(), q_y_rate: r.f64() };
         let h = r.f64();
         let stats = Stats { rhs_evals: r.u64(), steps: r.u64(), rejected: r.u64(), events: r.u64() };
         settings.validate().map_err(|e| SnapshotError::Invalid(e.to_string()))?;

@@ -80,16 +80,10 @@ impl Inputs {
 
     /// The inputs `dt` after the step's start.
     pub fn at(&self, dt: f64) -> Load {
-        Load {
-            m: self.m + self.m_rate * dt,
-            q_x: self.q_x + self.q_x_rate * dt,
-            q_y: self.q_y + self.q_y_rate * dt,
-        }
+        Load { m: self.m + self.m_rate * dt, q_x: self.q_x + self.q_x_rate * dt, q_y: self.q_y + self.q_y_rate * dt }
     }
 
     pub fn is_finite(&self) -> bool {
-        [self.m, self.q_x, self.q_y, self.m_rate, self.q_x_rate, self.q_y_rate]
-            .iter()
-            .all(|v| v.is_finite())
+        [self.m, self.q_x, self.q_y, self.m_rate, self.q_x_rate, self.q_y_rate].iter().all(|v| v.is_finite())
     }
 }

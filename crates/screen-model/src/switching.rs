@@ -5,9 +5,9 @@ use nalgebra::{Matrix2, Vector2, Vector4};
 
 use crate::body::mass_matrix;
 use crate::model::Model;
-use crate::ropes;
 use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
 use crate::rhs::{evaluate, Forces, Law};
+use crate::ropes;
 use crate::state::*;
 
 /// Switches every mode whose switching function is not positive; true if any changed.
@@ -156,6 +156,50 @@ fn hold_friction(m: &Model, y: &mut State, modes: &Modes, c: usize) {
             break;
         }
         y[xd_layer(i)] += delta;
+    }
+}
+
+/// Modes that a state's rates rule out are replaced by the ones its rates imply: a closed
+/// contact with a penetration rate compresses or restores, a slipping interface slips, a
+/// stretching rope loads. Modes that hold a rate at zero stay where the rate is zero; the
+/// next [`resolve`] checks their forces.
+pub fn modes_from_rates(m: &Model, y: &State, modes: &mut Modes) {
+    let ev = m.eps_v;
+    for j in 0..COLUMNS {
+        for c in 0..LAYERS {
+            let (below, below_rate) = if c == 0 {
+                (y[Y] + m.lever[j] * y[ALPHA], y[Y + RATE] + m.lever[j] * y[ALPHA + RATE])
+            } else {
+                (y[y_elem(c - 1, j)], y[yd_elem(c - 1, j)])
+            };
+            let (d, dd) = (below - y[y_elem(c, j)], below_rate - y[yd_elem(c, j)]);
+            let mode = &mut modes.contact[j][c];
+            if d <= 0.0 {
+                *mode = Contact::Free;
+            } else if dd > ev || (*mode == Contact::Free && dd >= 0.0) {
+                *mode = Contact::Compressing;
+            } else if dd < -ev {
+                *mode = Contact::Restoring;
+            }
+        }
+    }
+    for c in 0..LAYERS {
+        let below = if c == 0 { y[X + RATE] - m.p.w * y[ALPHA + RATE] } else { y[xd_layer(c - 1)] };
+        let slip = y[xd_layer(c)] - below;
+        if slip.abs() > ev {
+            modes.friction[c] = if slip > 0.0 { Friction::SlipPositive } else { Friction::SlipNegative };
+        }
+    }
+    let rk = ropes::kinematics(m, [y[X], y[Y], y[ALPHA]], [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]]);
+    for i in 0..2 {
+        modes.rope_taut[i] = m.s0 + rk.f[i] > 0.0;
+        if rk.fd[i].abs() > ev {
+            modes.rope[i] = if rk.fd[i] > 0.0 { Rope::Loading } else { Rope::Unloading };
+        }
+    }
+    let rel = y[PHI + RATE] - y[ALPHA + RATE];
+    if rel.abs() > ev {
+        modes.bearing = rel.signum() as i8;
     }
 }
 

@@ -75,15 +75,20 @@ impl<E: Excitation> Hybrid<N, NG> for ScreenSystem<'_, E> {
         }
     }
 
-    fn resolve(&self, t: f64, y: &mut State, modes: &mut Modes, dy: &mut State, g: &mut [f64; NG]) -> Result<(), Failure> {
+    fn resolve(
+        &self,
+        t: f64,
+        y: &mut State,
+        modes: &mut Modes,
+        dy: &mut State,
+        g: &mut [f64; NG],
+    ) -> Result<(), Failure> {
         if self.literal {
             self.eval(t, y, modes, dy, g);
             return Ok(());
         }
         let load = self.excitation.load(t, y);
-        resolve(self.model, t, y, modes, &load, dy, g)
-            .map(|_| ())
-            .map_err(|e| Failure::Inconsistent { t: e.t })
+        resolve(self.model, t, y, modes, &load, dy, g).map(|_| ()).map_err(|e| Failure::Inconsistent { t: e.t })
     }
 
     fn error_scale(&self) -> &State {

@@ -47,7 +47,10 @@ fn amplitudes_match_the_linear_response_and_the_paper() {
         let s = steady(p, Settings::default(), &drive, 12.0, 2.0).unwrap();
         let (lin_x, lin_y) = linear_response(&p, s.omega);
         let rel = |a: f64, b: f64| (a - b).abs() / b;
-        println!("m_n {}: A_x {:.6} lin {:.6} paper {}; A_y {:.6} lin {:.6} paper {}", p.m_n, s.a_x, lin_x, paper.0, s.a_y, lin_y, paper.1);
+        println!(
+            "m_n {}: A_x {:.6} lin {:.6} paper {}; A_y {:.6} lin {:.6} paper {}",
+            p.m_n, s.a_x, lin_x, paper.0, s.a_y, lin_y, paper.1
+        );
         assert!(rel(s.a_x, lin_x) < 0.03, "m_n {}: A_x {} vs linear {}", p.m_n, s.a_x, lin_x);
         assert!(rel(s.a_y, lin_y) < 0.03, "m_n {}: A_y {} vs linear {}", p.m_n, s.a_y, lin_y);
         assert!(rel(s.a_x, paper.0) < 0.03, "m_n {}: A_x {} vs paper {}", p.m_n, s.a_x, paper.0);

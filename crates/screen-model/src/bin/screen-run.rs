@@ -87,8 +87,14 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
         "steady" => {
             let s = steady(o.params, o.settings, &drive, 12.0, 2.0)?;
             println!("m_n = {} kg, feed = {}", o.params.m_n, o.params.feed_ratio);
-            println!("A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s", s.a_x, s.a_y, s.omega, s.k_p, s.v_transport);
-            println!("rhs evaluations per simulated second: {:.0}  events per second: {:.0}", s.rhs_per_second, s.events_per_second);
+            println!(
+                "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
+                s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
+            );
+            println!(
+                "rhs evaluations per simulated second: {:.0}  events per second: {:.0}",
+                s.rhs_per_second, s.events_per_second
+            );
             println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
         }
         "paper" => {
@@ -116,8 +122,14 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 transient(o.params, o.settings, &drive, o.t_off, o.t_off + 120.0)?
             };
             println!("m_n = {} kg, feed = {}, supply off at {} s", o.params.m_n, o.params.feed_ratio, o.t_off);
-            println!("start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad", t.start_up[0], t.start_up[1], t.start_up[2]);
-            println!("coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad", t.coasting[0], t.coasting[1], t.coasting[2]);
+            println!(
+                "start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+                t.start_up[0], t.start_up[1], t.start_up[2]
+            );
+            println!(
+                "coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+                t.coasting[0], t.coasting[1], t.coasting[2]
+            );
             println!("coasting time: {:.2} s", t.coasting_time);
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
