@@ -52,6 +52,11 @@ pub struct Steady {
     /// Right-hand sides evaluated per simulated second.
     pub rhs_per_second: f64,
     pub events_per_second: f64,
+    /// Right-hand sides per simulated second spent locating events.
+    pub locating_per_second: f64,
+    /// Steps per simulated second (accepted, and rejected).
+    pub steps_per_second: f64,
+    pub rejected_per_second: f64,
 }
 
 /// Runs `duration` of the drive from rest; measures over the last `window` (MODEL.md: 12 s, 2 s).
@@ -85,6 +90,9 @@ pub fn steady(
         v_transport,
         rhs_per_second: (work.rhs_evals - work_before.rhs_evals) as f64 / window,
         events_per_second: (work.events - work_before.events) as f64 / window,
+        locating_per_second: (work.locating - work_before.locating) as f64 / window,
+        steps_per_second: (work.steps - work_before.steps) as f64 / window,
+        rejected_per_second: (work.rejected - work_before.rejected) as f64 / window,
     })
 }
 

@@ -122,6 +122,13 @@ impl Simulator {
         })
     }
 
+    /// The same machine in the same state, continued with other integration settings.
+    pub fn with_settings(&self, settings: Settings) -> Result<Self, ModelError> {
+        settings.validate().map_err(ModelError)?;
+        let c = Checkpoint { h: settings.max_step.min(1e-4), stats: Stats::default(), ..self.checkpoint() };
+        Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c))
+    }
+
     pub fn params(&self) -> &Params {
         &self.model.p
     }

@@ -5,7 +5,6 @@
 
 mod common;
 
-use common::reassembled;
 use screen_model::modes::{Friction, Modes, NG};
 use screen_model::rhs::{evaluate, Law};
 use screen_model::state::*;
@@ -52,14 +51,14 @@ fn feed_below_the_angle_of_friction_stays() {
 fn sliding_feed_decelerates_and_sticks() {
     let p = Params { feed_ratio: 0.001, ..Params::throw_3_2() };
     for v0 in [0.05, -0.05] {
-        let rest = Simulator::new(p, Settings::default()).unwrap();
-        let mut y = *rest.state();
+        let mut sim = Simulator::new(p, Settings::default()).unwrap();
+        let mut y = *sim.state();
         for i in 0..LAYERS {
             y[xd_layer(i)] = v0;
         }
-        let mut modes = *rest.modes();
-        modes.friction[0] = if v0 > 0.0 { Friction::SlipPositive } else { Friction::SlipNegative };
-        let mut sim = reassembled(&rest, Settings::default(), &y, &modes);
+        sim.set_state(y);
+        let slipping = if v0 > 0.0 { Friction::SlipPositive } else { Friction::SlipNegative };
+        assert_eq!(sim.modes().friction[0], slipping, "the modes follow the state's rates");
         let a = p.g * (p.beta.sin() - p.mu * p.beta.cos() * v0.signum());
         let (t_stop, length) = (-v0 / a, -v0 * v0 / (2.0 * a));
         let (_, x0) = slip(&p, sim.state());

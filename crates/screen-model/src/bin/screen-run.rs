@@ -6,6 +6,7 @@
 //! screen-run paper     [method]           the ten steady cases beside the paper's numbers
 //! screen-run transient [--unbalance 11|20] [--feed F] [--t-off S] [--drive dq] [method]
 //! screen-run half-turn [--unbalance 11|20] [--feed F] [--resistance]
+//! screen-run work-precision [--unbalance 11|20]   error against a converged run, and cost
 //! method: [--method events|rk4] [--tolerance T] [--max-step S] [--step S]
 //! ```
 
@@ -15,7 +16,7 @@ use std::time::Instant;
 use drives::{InductionMotor, Kloss, Machine, Mains, Program};
 use screen_model::coupled::CoupledRun;
 use screen_model::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
-use screen_model::{Method, Params, Settings};
+use screen_model::{state, Method, Params, Settings, Simulator};
 
 /// The paper's steady results: unbalance, feed ratio, A_x, A_y, transport velocity.
 const PAPER: [(f64, f64, f64, f64, Option<f64>); 10] = [
@@ -92,8 +93,8 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
             );
             println!(
-                "rhs evaluations per simulated second: {:.0}  events per second: {:.0}",
-                s.rhs_per_second, s.events_per_second
+                "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} events, {:.0} steps, {:.0} rejected",
+                s.rhs_per_second, s.locating_per_second, s.events_per_second, s.steps_per_second, s.rejected_per_second
             );
             println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
         }
@@ -144,7 +145,59 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
+        "work-precision" => work_precision(&o, &drive)?,
         _ => return Err("usage: screen-run steady|paper|transient|half-turn [options] (see the crate docs)".into()),
+    }
+    Ok(())
+}
+
+/// Body trajectory `(x, y)` every millisecond over `window` from `start` under `settings`,
+/// with the wall time per simulated second and the right-hand sides per simulated second.
+fn trajectory(
+    start: &Simulator,
+    settings: Settings,
+    drive: &dyn Fn(f64) -> f64,
+    window: f64,
+) -> Result<(Vec<[f64; 2]>, f64, f64), Box<dyn std::error::Error>> {
+    let mut walls = Vec::new();
+    let mut out = Vec::new();
+    let mut evals = 0;
+    for _ in 0..3 {
+        let mut sim = start.with_settings(settings)?;
+        out.clear();
+        let clock = Instant::now();
+        for _ in 0..(window / 1e-3).round() as usize {
+            sim.step_driven(1e-3, |_, w| drive(w))?;
+            out.push([sim.state()[state::X], sim.state()[state::Y]]);
+        }
+        walls.push(clock.elapsed().as_secs_f64() / window);
+        evals = sim.stats().rhs_evals;
+    }
+    walls.sort_by(f64::total_cmp);
+    Ok((out, walls[1], evals as f64 / window))
+}
+
+/// Error against a converged reference and cost, per integrator setting, for a light and a
+/// heavy feed: 0.2 s of steady operation after 8 s of start-up, 1-ms communication steps.
+fn work_precision(o: &Options, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
+    let reference_settings = Settings { tolerance: 1e-10, max_step: 2e-4, ..Settings::default() };
+    let configs: Vec<(String, Settings)> = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+        .iter()
+        .map(|&t| (format!("events tol {t:e}"), Settings { tolerance: t, ..Settings::default() }))
+        .chain([2e-5, 1e-5, 4e-6, 2e-6, 1e-6].iter().map(|&h| (format!("rk4 h {h:e}"), Settings::rk4(h))))
+        .collect();
+    println!("feed,method,setting,rhs_per_second,real_time_factor,max_body_error_m");
+    for feed in [0.001, 0.4] {
+        let p = Params { feed_ratio: feed, ..o.params };
+        let mut start = Simulator::new(p, Settings::default())?;
+        start.step_driven(8.0, |_, w| drive(w))?;
+        let (reference, _, _) = trajectory(&start, reference_settings, drive, 0.2)?;
+        for (name, settings) in &configs {
+            let (run, wall, rhs) = trajectory(&start, *settings, drive, 0.2)?;
+            let error = run.iter().zip(&reference).map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max);
+            let (method, setting) = name.split_once(' ').unwrap_or((name, ""));
+            println!("{feed},{method},{setting},{rhs:.0},{:.1},{error:.3e}", 1.0 / wall);
+        }
     }
     Ok(())
 }

@@ -169,7 +169,13 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         // The stage values are approximations: confirm a crossing on the dense output.
         let mut tb = None;
         for &s in &CHECKED[first..] {
-            self.probe_at(sys, t, h, C[s], modes);
+            if s == 6 {
+                // The step's end is the solution itself, already evaluated.
+                self.probe = self.y_new;
+                self.probe_g = self.g[6];
+            } else {
+                self.probe_at(sys, t, h, C[s], modes);
+            }
             if first_hit(&self.probe_g) {
                 tb = Some(C[s]);
                 break;
@@ -179,33 +185,38 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         }
         let mut tb = tb?;
         let mut gb = self.probe_g;
+        let mut at_b = self.probe;
+        // Illinois: the secant on the earliest crossing, with the value kept at an end that
+        // stays twice halved, so that the bracket shrinks from both sides.
+        let (mut scale_a, mut scale_b) = (1.0, 1.0);
         let mut side = 0i8;
         while (tb - ta) * h > EVENT_WIDTH {
-            // Secant estimate of the earliest crossing among the functions that crossed.
             let mut tm = tb;
             for k in 0..G {
                 if gb[k] <= 0.0 && ga[k] > 0.0 {
-                    tm = tm.min(ta + (tb - ta) * ga[k] / (ga[k] - gb[k]));
+                    let (a, b) = (ga[k] * scale_a, gb[k] * scale_b);
+                    tm = tm.min(ta + (tb - ta) * a / (a - b));
                 }
             }
-            // Illinois-like safeguard: bisect when one end keeps moving.
             let width = tb - ta;
-            if side.abs() >= 2 || !(tm > ta && tm < tb) {
-                tm = ta + 0.5 * width;
-            }
-            tm = tm.clamp(ta + 1e-3 * width, tb - 1e-3 * width);
+            tm = tm.clamp(ta + 1e-6 * width, tb - 1e-6 * width);
             self.probe_at(sys, t, h, tm, modes);
             if first_hit(&self.probe_g) {
                 tb = tm;
                 gb = self.probe_g;
-                side = if side < 0 { side - 1 } else { -1 };
+                at_b = self.probe;
+                scale_b = 1.0;
+                scale_a = if side < 0 { 0.5 * scale_a } else { 1.0 };
+                side = -1;
             } else {
                 ta = tm;
                 ga = self.probe_g;
-                side = if side > 0 { side + 1 } else { 1 };
+                scale_a = 1.0;
+                scale_b = if side > 0 { 0.5 * scale_b } else { 1.0 };
+                side = 1;
             }
         }
-        self.probe_at(sys, t, h, tb, modes);
+        self.probe = at_b;
         Some(t + tb * h)
     }
 
@@ -230,5 +241,6 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         }
         sys.eval(t + theta * h, &self.probe, modes, &mut self.probe_dy, &mut self.probe_g);
         self.stats.rhs_evals += 1;
+        self.stats.locating += 1;
     }
 }

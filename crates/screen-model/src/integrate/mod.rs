@@ -50,6 +50,8 @@ pub struct Stats {
     pub steps: u64,
     pub rejected: u64,
     pub events: u64,
+    /// Right-hand sides spent locating events (part of `rhs_evals`).
+    pub locating: u64,
 }
 
 pub(crate) fn first_hit<const G: usize>(g: &[f64; G]) -> bool {

@@ -4,9 +4,8 @@
 #![allow(dead_code)]
 
 use drives::Kloss;
-use screen_model::modes::Modes;
 use screen_model::state::*;
-use screen_model::{FrictionLaw, Method, Params, Settings, Simulator, SNAPSHOT_LEN};
+use screen_model::{Params, Settings, Simulator};
 
 /// The Kloss drive of MODEL.md at its defaults (negative sense): `M(omega)`, N·m.
 pub fn kloss(omega: f64) -> f64 {
@@ -28,41 +27,9 @@ pub fn started(params: Params, seconds: f64) -> Simulator {
     sim
 }
 
-/// Where the parts of a snapshot begin (layout: `src/snapshot.rs`): the settings' flags and
-/// values, the state, the modes.
-const SETTINGS_AT: usize = 4 + 4 + 24 * 8;
-const STATE_AT: usize = SETTINGS_AT + 2 + 3 * 8 + 8;
-const MODES_AT: usize = STATE_AT + N * 8;
-
-/// The same machine at the same instant, continued with other integrator settings, state
-/// and modes. The simulator has no setters for its settings and modes (`set_state` keeps the
-/// modes, which then need not fit the new state), so this rewrites them in its snapshot and
-/// recomputes the snapshot's checksum.
-pub fn reassembled(sim: &Simulator, settings: Settings, y: &State, modes: &Modes) -> Simulator {
-    assert_eq!(SNAPSHOT_LEN, MODES_AT + Modes::BYTES + 6 * 8 + 8 + 4 * 8 + 8, "the snapshot layout changed");
-    let mut bytes = Vec::with_capacity(SNAPSHOT_LEN);
-    sim.write_snapshot(&mut bytes);
-    bytes[SETTINGS_AT] = u8::from(settings.method == Method::Rk4);
-    bytes[SETTINGS_AT + 1] = u8::from(settings.friction == FrictionLaw::Literal);
-    let values = [settings.tolerance, settings.max_step, settings.rk4_step];
-    for (k, v) in values.iter().chain(y.iter()).enumerate() {
-        let at = if k < 3 { SETTINGS_AT + 2 + 8 * k } else { STATE_AT + 8 * (k - 3) };
-        bytes[at..at + 8].copy_from_slice(&v.to_le_bytes());
-    }
-    bytes[MODES_AT..MODES_AT + Modes::BYTES].copy_from_slice(&modes.to_bytes());
-    let body = SNAPSHOT_LEN - 8;
-    let hash =
-        bytes[..body].iter().fold(0xcbf2_9ce4_8422_2325u64, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3));
-    bytes[body..].copy_from_slice(&hash.to_le_bytes());
-    let mut out = sim.clone();
-    out.read_snapshot(&bytes).unwrap();
-    assert_eq!((out.settings(), out.state(), out.modes()), (&settings, y, modes), "the snapshot layout changed");
-    out
-}
-
 /// The same machine at the same instant, state and modes, continued with other settings.
 pub fn with_settings(sim: &Simulator, settings: Settings) -> Simulator {
-    reassembled(sim, settings, sim.state(), sim.modes())
+    sim.with_settings(settings).unwrap()
 }
 
 /// Largest difference of the body's position between two states, m: `x`, `y`, and the
