@@ -1,0 +1,46 @@
+"""The paper reproduction's generator on its reduced set (two steady cases, one transient, one
+half-turn, through the FMU on a local Dask cluster), checked against the paper's numbers."""
+
+import sys
+
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import paper_data as paper  # noqa: E402
+import reproduce  # noqa: E402
+
+# The coasting time is chaotic (MODEL.md): over the full run's ensemble of switch-off times
+# (docs/paper-reproduction.md, Table 1) it scatters by a few seconds; a single run is checked
+# against the paper within this relative band.
+COASTING_BAND = 0.2
+
+
+def test_reduced_reproduction(fmu_path, tmp_path):
+    a = reproduce.main(["--reduced", "--no-cache", "--workers", "2", "--fmu", fmu_path,
+                        "--cache", str(tmp_path / "cache"), "--doc", str(tmp_path / "paper-reproduction.md")])
+    text = (tmp_path / "paper-reproduction.md").read_text()
+    assert text.startswith("# The paper reproduced through the FMU")
+    assert "scripts/reproduce.py --reduced" in text
+
+    # steady amplitudes within 7 % of the paper (two significant digits)
+    assert set(a["steady"]) == {(11.0, 0.001), (11.0, 0.4)}
+    for case, s in a["steady"].items():
+        ax, ay, _ = paper.STEADY[case]
+        assert abs(s["A_x"] / ax - 1) < 0.07, (case, s["A_x"], ax)
+        assert abs(s["A_y"] / ay - 1) < 0.07, (case, s["A_y"], ay)
+
+    # the first half-turn with the increased resistance within 3 % of Table 3
+    m = a["half_turn"][(11.0, 0.4, True)]
+    assert abs(m / paper.HALF_TURN[11.0][0.4] - 1) < 0.03, m
+
+    # the coasting time of the one transient, within the band of its scatter
+    t = a["transient"][(11.0, 0.4)]["coasting_time"]["mean"]
+    assert abs(t / paper.TRANSIENT[11.0][0.4][1][3] - 1) < COASTING_BAND, t
+
+    # the ordering statements of conclusions 1, 4 and 5 that this set can decide; conclusion 2
+    # needs transients with and without feed (the full run decides it)
+    c = a["conclusions"]
+    assert c[1][2]["coasting above start-up in most pairs"] is True
+    assert c[2][2]["fed coasting y_max below unfed"] is None
+    assert c[4][2]["half-turn moment independent of the feed (within 0.05 N·m)"] is True
+    assert c[5][2]["feed lowers the steady amplitudes"] is True
