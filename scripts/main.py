@@ -1,11 +1,20 @@
-"""The main job: the screen FMU driven through start-up, steady state, switch-off and
-coasting to standstill, with a CSV, a plot and a summary.
+"""The main job: the SuspendedScreen FMU and the InductionMotor FMU co-simulated (fmpy master,
+scripts/master.py) through start-up, steady state, switch-off and coasting to standstill,
+with a CSV, a plot with the phases marked, and a summary.
 
-    python scripts/main.py [--feed 0.2] [--unbalance 11] [--t-off 15] [--stop 120] [--step 1e-3]
+    python scripts/main.py [--scenario NAME|FILE] [--motor kloss|dq] [--feed 0.2] [--unbalance 11]
+                           [--t-off 15] [--stop 120] [--step 1e-3] [--out out]
+
+Scenarios by name: default (11 kg, feed 0.2), soft-start (V/f ramp over 4 s), braked-stop (DC
+injection 40 V for 10 s after switch-off), and the paper's ten cases paper-<m_n>-<feed>, e.g.
+paper-20-0.3. A scenario file is JSON: {"screen": {start values}, "motor": {start values},
+"stop": seconds}; its values override the options. For soft-start and braked-stop the summary
+also runs direct-on-line with free coasting and compares the resonance maxima.
 """
 
 import argparse
 import csv
+import json
 import sys
 import time
 from pathlib import Path
@@ -14,15 +23,23 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
 
 import master  # noqa: E402
 import measure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+FMU = ROOT / "target" / "fmu"
+MOTOR_CODES = {"kloss": 1, "dq": 2}
+PAPER_CASES = [(m_n, feed) for m_n in (11, 20) for feed in (0.001, 0.1, 0.2, 0.3, 0.4)]
+# What each named scenario changes in the motor's start values.
+NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 10.0, "U_dc": 40.0}}
 
 
 def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
+    p.add_argument("--motor", choices=sorted(MOTOR_CODES), default="dq", help="drive model of the motor FMU")
     p.add_argument("--feed", type=float, default=0.2, help="feed mass / m_o")
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
     p.add_argument("--t-off", type=float, default=15.0, help="supply off, s")
@@ -32,11 +49,28 @@ def parse(argv):
     return p.parse_args(argv)
 
 
-def start_values(args):
-    start = {"feed_ratio": args.feed, "m_n": args.unbalance}
-    if args.unbalance > 15:
-        start["J_cn"] = 0.15
-    return start
+def scenario(args):
+    """Start values of both FMUs and the stop time: the options, then the scenario's own."""
+    m_n, feed = args.unbalance, args.feed
+    motor = {"drive_model": MOTOR_CODES[args.motor], "t_off": args.t_off}
+    name = args.scenario
+    extra = {"screen": {}, "motor": {}}
+    if name.startswith("paper-"):
+        m_n, feed = (float(v) for v in name[len("paper-") :].split("-"))
+        if (m_n, feed) not in PAPER_CASES:
+            sys.exit(f"{name}: not one of the paper's cases {PAPER_CASES}")
+    elif name in NAMED:
+        extra["motor"] = NAMED[name]
+    elif Path(name).is_file():
+        extra = {"screen": {}, "motor": {}, **json.loads(Path(name).read_text())}
+    else:
+        sys.exit(f"unknown scenario {name!r}: {', '.join(NAMED)}, paper-<m_n>-<feed> or a JSON file")
+    screen = {"feed_ratio": feed, "m_n": m_n}
+    if m_n > 15:
+        screen["J_cn"] = 0.15  # MODEL.md: the 20 kg unbalance's central inertia
+    screen.update(extra["screen"])
+    motor.update(extra["motor"])
+    return {"screen": screen, "motor": motor, "stop": float(extra.get("stop", args.stop))}
 
 
 def progress_bar(stop):
@@ -50,51 +84,106 @@ def progress_bar(stop):
     return show
 
 
-def main(argv=None):
-    args = parse(argv)
-    args.out.mkdir(parents=True, exist_ok=True)
-    fmu = ROOT / "target" / "fmu" / "SuspendedScreen.fmu"
-    screen = master.Slave(str(fmu), "screen", start_values(args))
-    drive = master.kloss(t_off=args.t_off)
-    clock = time.perf_counter()
-    record = master.run(
-        screen, drive, args.stop, args.step, stop_when_reversed_after=args.t_off, every=1, progress=progress_bar(args.stop)
-    )
-    screen.close()
-    wall = time.perf_counter() - clock
-    print(file=sys.stderr)
+def cosimulate(case, step, progress=None):
+    """The two FMUs from rest to the first reversal after switch-off (or the stop time)."""
+    screen = master.Slave(str(FMU / "SuspendedScreen.fmu"), "screen", case["screen"])
+    motor = master.Slave(str(FMU / "InductionMotor.fmu"), "motor", case["motor"])
+    try:
+        return master.run(screen, motor, case["stop"], step, case["motor"]["t_off"], progress=progress)
+    finally:
+        screen.close()
+        motor.close()
 
-    csv_path = args.out / "main.csv"
-    with open(csv_path, "w", newline="") as f:
+
+def summary(record, t_off):
+    """What the issue asks for: steady state before t_off, maxima, coasting time, motor peaks."""
+    steady_part = master.Record(record.names, [r for r in record.rows if r[0] <= t_off])
+    result = {**measure.steady(steady_part, 2.0), **measure.transient(record, t_off)}
+    result["M_peak"] = float(np.abs(record.column("drive_M")).max())
+    result["I_peak"] = float(np.abs(record.column("drive_I_s")).max())
+    return result
+
+
+def run_up_end(t, omega, t_off):
+    """The first instant the speed reaches 95 % of its steady value: the end of start-up."""
+    steady = np.abs(omega[(t > t_off - 2) & (t <= t_off)]).mean()
+    reached = np.nonzero((np.abs(omega) >= 0.95 * steady) & (t < t_off))[0]
+    return t[reached[0]] if len(reached) else t_off
+
+
+def plot(record, t_off, title, path):
+    t = record.column("t")
+    end = run_up_end(t, record.column("omega"), t_off)
+    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(10, 9))
+    phases = [((t[0], end), "tab:orange", "start-up"), ((end, t_off), "tab:green", "steady state"),
+              ((t_off, t[-1]), "tab:blue", "switch-off, coasting")]
+    for ax, (name, label) in zip(axes, [("omega", "omega [rad/s]"), ("x", "x [m]"), ("y", "y [m]"), ("alpha", "alpha [rad]")]):
+        ax.plot(t, record.column(name), lw=0.6, color="k")
+        ax.set_ylabel(label)
+        for (a, b), color, phase in phases:
+            ax.axvspan(a, b, color=color, alpha=0.12, label=phase)
+        ax.grid(alpha=0.3)
+    axes[0].legend(loc="lower right", fontsize=8)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def write_csv(record, path):
+    with open(path, "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(record.names)
         w.writerows(record.rows)
 
-    t = record.column("t")
-    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(10, 9))
-    for ax, (name, label) in zip(axes, [("omega", "omega [rad/s]"), ("x", "x [m]"), ("y", "y [m]"), ("alpha", "alpha [rad]")]):
-        ax.plot(t, record.column(name), lw=0.6)
-        ax.set_ylabel(label)
-        ax.axvline(args.t_off, color="k", ls="--", lw=0.8)
-        ax.grid(alpha=0.3)
-    axes[0].set_title(f"m_n = {args.unbalance} kg, feed {args.feed}: start-up | steady | supply off at {args.t_off} s, coasting")
-    axes[-1].set_xlabel("t [s]")
-    png_path = args.out / "main.png"
-    fig.tight_layout()
-    fig.savefig(png_path, dpi=110)
 
-    steady_part = master.Record(record.names, [r for r in record.rows if r[0] <= args.t_off])
-    s = measure.steady(steady_part, 2.0)
-    tr = measure.transient(record, args.t_off)
-    moment = record.column("M")
+def report(s, t_off):
+    print(f"steady ({t_off - 2:g} s to {t_off:g} s): A_x = {s['A_x']:.5f} m  A_y = {s['A_y']:.5f} m  "
+          f"omega = {s['omega']:.2f} rad/s  k_p = {s['k_p']:.2f}  v_transport = {s['v_transport']:.3f} m/s")
+    print("start-up maxima: x = {x_start_up:.5f} m  y = {y_start_up:.5f} m  alpha = {alpha_start_up:.5f} rad".format(**s))
+    print("coasting maxima: x = {x_coasting:.5f} m  y = {y_coasting:.5f} m  alpha = {alpha_coasting:.5f} rad".format(**s))
+    print(f"coasting time: {s['coasting_time']:.2f} s")
+    print(f"peak motor moment: {s['M_peak']:.1f} N.m  peak stator current: {s['I_peak']:.1f} A"
+          + ("  (the Kloss law has no current)" if s["I_peak"] == 0 else ""))
+
+
+def compare(s, reference, motor):
+    """The soft start against direct-on-line, the braking against free coasting."""
+    phase = "start_up" if "t_ramp" in motor else "coasting"
+    against = "direct-on-line" if phase == "start_up" else "free coasting"
+    ratios = "  ".join(f"{q} {s[f'{q}_{phase}'] / reference[f'{q}_{phase}']:.2f}" for q in ("x", "y", "alpha"))
+    print(f"{phase.replace('_', '-')} maxima against {against}: {ratios} (ratio)")
+    if phase == "coasting":
+        print(f"coasting time: {s['coasting_time']:.2f} s against {reference['coasting_time']:.2f} s")
+    else:
+        print(f"peak stator current: {s['I_peak']:.1f} A against {reference['I_peak']:.1f} A")
+
+
+def main(argv=None):
+    args = parse(argv)
+    args.out.mkdir(parents=True, exist_ok=True)
+    case = scenario(args)
+    t_off = case["motor"]["t_off"]
+    clock = time.perf_counter()
+    record = cosimulate(case, args.step, progress_bar(case["stop"]))
+    wall = time.perf_counter() - clock
+    print(file=sys.stderr)
+    csv_path, png_path = args.out / "main.csv", args.out / "main.png"
+    write_csv(record, csv_path)
+    motor_name = [k for k, v in MOTOR_CODES.items() if v == case["motor"]["drive_model"]][0]
+    title = (f"{args.scenario}: m_n = {case['screen']['m_n']:g} kg, feed {case['screen']['feed_ratio']:g}, "
+             f"{motor_name} motor, supply off at {t_off:g} s")
+    plot(record, t_off, title, png_path)
+    s = summary(record, t_off)
     print(f"wrote {csv_path} and {png_path}")
-    print(f"simulated {t[-1]:.2f} s in {wall:.1f} s wall")
-    print("steady ({} s to {} s): A_x = {A_x:.5f} m  A_y = {A_y:.5f} m  omega = {omega:.2f} rad/s  k_p = {k_p:.2f}  "
-          "v_transport = {v_transport:.3f} m/s".format(args.t_off - 2, args.t_off, **s))
-    print("start-up maxima: x = {x_start_up:.5f} m  y = {y_start_up:.5f} m  alpha = {alpha_start_up:.5f} rad".format(**tr))
-    print("coasting maxima: x = {x_coasting:.5f} m  y = {y_coasting:.5f} m  alpha = {alpha_coasting:.5f} rad".format(**tr))
-    print(f"coasting time: {tr['coasting_time']:.2f} s")
-    print(f"peak drive moment: {abs(moment).max():.1f} N.m")
+    print(f"{title}; simulated {record.column('t')[-1]:.2f} s in {wall:.1f} s wall, step {args.step:g} s")
+    report(s, t_off)
+    changed = {k for k in ("t_ramp", "t_dc") if case["motor"].get(k, 0) > 0}
+    if changed:
+        plain = {**case, "motor": {k: v for k, v in case["motor"].items() if k not in changed}}
+        print("reference run without " + " and ".join(changed) + " ...", file=sys.stderr)
+        compare(s, summary(cosimulate(plain, args.step), t_off), {k: case["motor"][k] for k in changed})
 
 
 if __name__ == "__main__":

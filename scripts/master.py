@@ -1,10 +1,18 @@
 """A fixed-step co-simulation master over fmpy: the screen FMU and a drive.
 
 The drive moment and the vibrator speed form an algebraic loop across the FMU boundary. It is
-broken the Jacobi way with a zero-order hold: at each communication point t_k the drive reads
-the speed omega(t_k) and gives the moment M(t_k); both then step over [t_k, t_k + h] with
-their inputs held. A drive is either an FMU with input `omega` and output `M` (connected name
-to name) or a Python function of (t, omega).
+broken the Jacobi way with a zero-order hold:
+
+1. At each communication point t_k the screen goes first: its speed omega(t_k) is a state (no
+   direct feedthrough from M), so it is known without the drive.
+2. The drive reads omega(t_k) and gives M(t_k). The Kloss law has a direct feedthrough and
+   answers M(omega(t_k)); the dq model's M depends on its fluxes only.
+3. Both step over [t_k, t_k + h] with their inputs held at the t_k values (zero-order hold, no
+   extrapolation: no input derivatives are set), independently of each other.
+
+The error of the hold is of first order in h; scripts/cosim_study.py shows it against the
+monolithic run (crates/induction-motor-fmu/examples/monolithic.rs). A drive is either an FMU
+with input `omega` and output `M` (connected name to name) or a Python function of (t, omega).
 """
 
 import shutil

@@ -74,7 +74,7 @@ fn table() -> Vec<(&'static str, &'static [State], Status, Call)> {
         ("fmi2GetInteger", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetInteger)(i.c, ptr::null(), 0, ptr::null_mut()) }),
         ("fmi2GetBoolean", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetBoolean)(i.c, ptr::null(), 0, ptr::null_mut()) }),
         ("fmi2GetString", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetString)(i.c, ptr::null(), 0, ptr::null_mut()) }),
-        ("fmi2SetReal", SETTABLE, OK, |i| i.set_real(&[i.fmu.vr("M")], &[-1.0])),
+        ("fmi2SetReal", SETTABLE, OK, |i| i.set_real(&[i.fmu.vr(subject(i).input)], &[-1.0])),
         ("fmi2SetInteger", SETTABLE, OK, |i| i.set_integer(&[], &[])),
         ("fmi2SetBoolean", SETTABLE, OK, |i| i.set_boolean(&[], &[])),
         ("fmi2SetString", SETTABLE, OK, |i| unsafe { (i.api().fmi2SetString)(i.c, ptr::null(), 0, ptr::null()) }),
@@ -90,10 +90,10 @@ fn table() -> Vec<(&'static str, &'static [State], Status, Call)> {
             (i.api().fmi2GetDirectionalDerivative)(i.c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut())
         }),
         ("fmi2SetRealInputDerivatives", SETTABLE, OK, |i| unsafe {
-            (i.api().fmi2SetRealInputDerivatives)(i.c, &i.fmu.vr("M"), 1, &1, &0.5)
+            (i.api().fmi2SetRealInputDerivatives)(i.c, &i.fmu.vr(subject(i).input), 1, &1, &0.5)
         }),
         ("fmi2GetRealOutputDerivatives", &[StepComplete, Terminated, Error], ERROR, |i| unsafe {
-            (i.api().fmi2GetRealOutputDerivatives)(i.c, &i.fmu.vr("x"), 1, &1, &mut 0.0)
+            (i.api().fmi2GetRealOutputDerivatives)(i.c, &i.fmu.vr(subject(i).output), 1, &1, &mut 0.0)
         }),
         ("fmi2DoStep", &[StepComplete], OK, |i| i.do_step(1e-3, 1e-3)),
         // Allowed only in stepInProgress, which a synchronous FMU never enters.
@@ -110,6 +110,11 @@ fn table() -> Vec<(&'static str, &'static [State], Status, Call)> {
             (i.api().fmi2GetStringStatus)(i.c, PENDING_STATUS, &mut ptr::null())
         }),
     ]
+}
+
+/// The shared tests' variables of the instance's FMU.
+fn subject(i: &Instance) -> &'static Subject {
+    SUBJECTS.iter().find(|s| s.model == i.fmu.model_identifier).expect("a subject")
 }
 
 /// An FMU state of the instance, recorded without changing its state.
@@ -129,47 +134,49 @@ fn bytes_of(i: &Instance) -> Vec<u8> {
 
 #[test]
 fn every_function_in_every_state() {
-    let fmu = Fmu::load("SuspendedScreen");
-    let table = table();
-    assert_eq!(
-        table.len(),
-        30,
-        "the 34 functions but fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion, fmi2GetTypesPlatform"
-    );
-    let mut failures = Vec::new();
-    for (name, allowed, expected, call) in &table {
-        for state in ALL {
-            let i = reach(&fmu, state);
-            let status = call(&i);
-            let errors = i.errors();
-            if allowed.contains(&state) {
-                if status != *expected || (*expected != ERROR && !errors.is_empty()) {
-                    failures.push(format!("{name} in {state:?}: status {status}, expected {expected}; {errors:?}"));
-                }
-                if *expected == ERROR && !errors.iter().any(|e| e.starts_with(name) && e.contains("not provided")) {
-                    failures.push(format!("{name} in {state:?}: no 'not provided' message: {errors:?}"));
-                }
-            } else {
-                let message = format!("{name}: illegal call sequence: not allowed in state {}", state.name());
-                if status != ERROR || !errors.contains(&message) {
-                    failures.push(format!(
-                        "{name} in {state:?}: status {status}, expected an error {message:?}; got {errors:?}"
-                    ));
+    for_each_fmu(|fmu, _| {
+        let table = table();
+        assert_eq!(
+            table.len(),
+            30,
+            "the 34 functions but fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion, fmi2GetTypesPlatform"
+        );
+        let mut failures = Vec::new();
+        for (name, allowed, expected, call) in &table {
+            for state in ALL {
+                let i = reach(fmu, state);
+                let status = call(&i);
+                let errors = i.errors();
+                if allowed.contains(&state) {
+                    if status != *expected || (*expected != ERROR && !errors.is_empty()) {
+                        failures.push(format!("{name} in {state:?}: status {status}, expected {expected}; {errors:?}"));
+                    }
+                    if *expected == ERROR && !errors.iter().any(|e| e.starts_with(name) && e.contains("not provided")) {
+                        failures.push(format!("{name} in {state:?}: no 'not provided' message: {errors:?}"));
+                    }
+                } else {
+                    let message = format!("{name}: illegal call sequence: not allowed in state {}", state.name());
+                    if status != ERROR || !errors.contains(&message) {
+                        failures.push(format!(
+                            "{name} in {state:?}: status {status}, expected an error {message:?}; got {errors:?}"
+                        ));
+                    }
                 }
             }
         }
-    }
-    assert!(failures.is_empty(), "{} cells differ:\n{}", failures.len(), failures.join("\n"));
+        assert!(failures.is_empty(), "{} cells differ:\n{}", failures.len(), failures.join("\n"));
+    });
 }
 
 #[test]
 fn after_an_error_only_reset_brings_the_instance_back() {
-    let fmu = Fmu::load("SuspendedScreen");
-    let i = reach(&fmu, State::Error);
-    assert_eq!(i.do_step(1e-3, 1e-3), ERROR, "stepping is illegal in the error state");
-    assert_eq!(i.reset(), OK);
-    assert_eq!(i.setup_experiment(0.0, None), OK);
-    assert_eq!(i.enter_initialization_mode(), OK);
-    assert_eq!(i.exit_initialization_mode(), OK);
-    assert_eq!(i.do_step(0.0, 1e-3), OK, "{:?}", i.errors());
+    for_each_fmu(|fmu, _| {
+        let i = reach(fmu, State::Error);
+        assert_eq!(i.do_step(1e-3, 1e-3), ERROR, "stepping is illegal in the error state");
+        assert_eq!(i.reset(), OK);
+        assert_eq!(i.setup_experiment(0.0, None), OK);
+        assert_eq!(i.enter_initialization_mode(), OK);
+        assert_eq!(i.exit_initialization_mode(), OK);
+        assert_eq!(i.do_step(0.0, 1e-3), OK, "{:?}", i.errors());
+    });
 }

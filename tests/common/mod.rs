@@ -1,16 +1,19 @@
 //! The harness of the FMU behaviour tests: loads a packaged FMU (`target/fmu/<model>.fmu`, made
 //! by `scripts/build-fmus`) with libloading, resolves its 34 FMI 2.0 Co-Simulation functions
 //! with the C types of the standard's headers, and wraps an instance so that each test reads
-//! as calls and statuses. Nothing here names a variable of a particular model.
+//! as calls and statuses. Only `subjects` names the FMUs and the few variables of each that the
+//! shared tests use.
 
-#![allow(dead_code, non_snake_case)] // each test file uses a part of the harness
+#![allow(dead_code, unused_imports, non_snake_case)] // each test file uses a part of the harness
 
 pub mod api;
 pub mod instance;
 pub mod logger;
+pub mod subjects;
 
 pub use api::*;
 pub use instance::Instance;
+pub use subjects::{for_each_fmu, Subject, SUBJECTS};
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::schema::fmi2::{Causality, ScalarVariableElement};

@@ -1,0 +1,114 @@
+//! The monolithic reference of the co-simulations: the drive inside the screen's own
+//! integrator (no communication step), from the rest state through start-up, switch-off and
+//! coasting to the first reversal of the vibrator. Writes a CSV to stdout with the columns of
+//! `scripts/master.py`'s records, sampled every `--sample` seconds.
+//!
+//! ```text
+//! monolithic [--drive kloss|dq] [--feed F] [--unbalance 11|20] [--t-off S] [--t-ramp S]
+//!            [--t-dc S] [--stop S] [--sample S]
+//! ```
+
+use drives::{Kloss, Program};
+use screen_model::coupled::CoupledRun;
+use screen_model::{Outputs, Params, Settings, Simulator};
+use std::error::Error;
+use std::io::{BufWriter, Write};
+use InductionMotor::{DriveModel, Params as MotorParams};
+
+/// The screen with a drive inside its integrator.
+enum Run {
+    Kloss { sim: Box<Simulator>, law: Kloss, program: Program },
+    Dq(Box<CoupledRun>),
+}
+
+impl Run {
+    /// Advances by `h`, in segments that end at the program's switching instants.
+    fn advance(&mut self, h: f64) -> Result<(), Box<dyn Error>> {
+        match self {
+            Run::Kloss { sim, law, program } => {
+                let t_end = sim.time() + h;
+                while sim.time() < t_end {
+                    let from = sim.time();
+                    let stop = program.next_switch(from).min(t_end);
+                    sim.step_driven(stop - from, |t, omega| law.moment_in(program.phase_in_segment(t, from), omega))?;
+                }
+            }
+            Run::Dq(run) => run.advance(h)?,
+        }
+        Ok(())
+    }
+
+    /// The screen's outputs and the drive moment, N·m.
+    fn sample(&self) -> (Outputs, f64) {
+        match self {
+            Run::Kloss { sim, law, program } => {
+                let o = sim.outputs();
+                (o, law.moment_in(program.phase(sim.time()), o.omega))
+            }
+            Run::Dq(run) => run.outputs(),
+        }
+    }
+}
+
+fn value(args: &[String], name: &str, default: f64) -> Result<f64, Box<dyn Error>> {
+    match args.iter().position(|a| a == name) {
+        None => Ok(default),
+        Some(i) => Ok(args.get(i + 1).ok_or(format!("{name} needs a value"))?.parse()?),
+    }
+}
+
+fn main() -> Result<(), Box<dyn Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let unbalance = value(&args, "--unbalance", 11.0)?;
+    let mut screen = if unbalance > 15.0 { Params::throw_5_4() } else { Params::throw_3_2() };
+    screen.feed_ratio = value(&args, "--feed", 0.2)?;
+    // The motor's parameters as the FMU's start values, with the program of the options.
+    let mut motor = MotorParams {
+        t_off: value(&args, "--t-off", 15.0)?,
+        t_ramp: value(&args, "--t-ramp", 0.0)?,
+        t_dc: value(&args, "--t-dc", 0.0)?,
+        ..MotorParams::default()
+    };
+    motor.model = match args.iter().position(|a| a == "--drive").and_then(|i| args.get(i + 1)).map(String::as_str) {
+        None | Some("dq") => DriveModel::Dq,
+        Some("kloss") => DriveModel::Kloss,
+        Some(other) => return Err(format!("--drive: kloss or dq, not {other}").into()),
+    };
+    let (stop, sample) = (value(&args, "--stop", motor.t_off + 120.0)?, value(&args, "--sample", 5e-4)?);
+    let settings = Settings::default();
+    let program = motor.program();
+    program.validate()?;
+    let mut run = match motor.model {
+        DriveModel::Kloss => {
+            Run::Kloss { sim: Box::new(Simulator::new(screen, settings)?), law: motor.kloss_law(), program }
+        }
+        DriveModel::Dq => {
+            let dq = drives::InductionMotor::new(motor.machine, motor.supply(), program)?;
+            Run::Dq(Box::new(CoupledRun::new(screen, settings, dq)?))
+        }
+    };
+    let mut out = BufWriter::new(std::io::stdout().lock());
+    writeln!(out, "t,M,x,y,alpha,phi,omega,v_transport,x_layer1,x_layer2,x_layer3,x_layer4")?;
+    let steps = (stop / sample).round() as u64;
+    let mut sense = 0.0;
+    for k in 0..=steps {
+        // The sample instant, not the integrator's accumulated time, so that t_off is hit exactly.
+        let t = k as f64 * sample;
+        let (o, m) = run.sample();
+        let l = o.layer_x;
+        let row = [t, m, o.x, o.y, o.alpha, o.phi, o.omega, o.transport_velocity, l[0], l[1], l[2], l[3]];
+        writeln!(out, "{}", row.map(|v| v.to_string()).join(","))?;
+        if t >= motor.t_off {
+            // Coasting ends where the vibrator first turns back.
+            if sense == 0.0 {
+                sense = o.omega.signum();
+            } else if o.omega * sense <= 0.0 {
+                break;
+            }
+        }
+        if k < steps {
+            run.advance(sample)?;
+        }
+    }
+    Ok(())
+}

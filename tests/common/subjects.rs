@@ -1,0 +1,78 @@
+//! The FMUs under test and the few variables of each that the shared behaviour tests use, so that
+//! every test of the FMI behaviour runs for every FMU from one body.
+
+use super::Fmu;
+
+/// What the behaviour tests need to know of one FMU.
+pub struct Subject {
+    /// The modelIdentifier: `target/fmu/<model>.fmu`.
+    pub model: &'static str,
+    /// A Real input with a declared range, and values of it that move the model: `base + k·stride`.
+    pub input: &'static str,
+    pub input_base: f64,
+    pub input_stride: f64,
+    /// A Real output.
+    pub output: &'static str,
+    /// A fixed Real parameter and another valid value of it.
+    pub fixed: (&'static str, f64),
+    /// An Integer or Enumeration parameter and its declared range as the FMU's message writes it.
+    pub enumeration: (&'static str, &'static str),
+    /// Parameters that pass the declared range but describe no model: name, value, the name
+    /// the message gives.
+    pub invalid: &'static [(&'static str, f64, &'static str)],
+}
+
+impl Subject {
+    /// The `k`-th input value that moves the model.
+    pub fn input_value(&self, k: usize) -> f64 {
+        self.input_base + self.input_stride * k as f64
+    }
+}
+
+pub const SUBJECTS: [Subject; 2] = [
+    Subject {
+        model: "SuspendedScreen",
+        input: "M",
+        input_base: -20.0,
+        input_stride: -5.0,
+        output: "x",
+        fixed: ("m_n", 20.0),
+        enumeration: ("integrator", "[1, 2]"),
+        invalid: &[
+            ("m_o", -1.0, "m_o"),
+            ("feed_ratio", 1.5, "feed_ratio"),
+            // tan(beta) > mu: the feed slides off the resting riddle.
+            ("beta", 0.41, "beta"),
+            ("R", 2.0, "R"),
+            ("tolerance", 0.0, "tolerance"),
+        ],
+    },
+    Subject {
+        model: "InductionMotor",
+        input: "omega",
+        input_base: -20.0,
+        input_stride: -10.0,
+        output: "M",
+        fixed: ("R_s", 2.0),
+        enumeration: ("drive_model", "[1, 2]"),
+        invalid: &[
+            ("R_s", -1.0, "R_s"),
+            ("L_m", 0.0, "L_m"),
+            ("f", 0.0, "f"),
+            ("U", -380.0, "U"),
+            ("t_off", -1.0, "t_off"),
+        ],
+    },
+];
+
+/// Runs `test` for every FMU; a failure names the FMU (the panic message says which).
+pub fn for_each_fmu(test: impl Fn(&Fmu, &Subject)) {
+    for subject in &SUBJECTS {
+        let fmu = Fmu::load(subject.model);
+        let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| test(&fmu, subject)));
+        if let Err(panic) = outcome {
+            eprintln!("the test failed for {}", subject.model);
+            std::panic::resume_unwind(panic);
+        }
+    }
+}

@@ -1,0 +1,93 @@
+"""The InductionMotor FMU through fmpy: its packaging passes fmpy's checks; at a held speed the
+dq model settles on the static curve of its own equivalent circuit (computed here, independently
+of the Rust code); the Kloss model is MODEL.md's characteristic; the breakdown moment is the data
+sheet's."""
+
+import math
+import zipfile
+
+import pytest
+from conftest import ROOT
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+MOTOR = ROOT / "target" / "fmu" / "InductionMotor.fmu"
+# The default machine (4A112MA6, crates/drives/README.md) and its data sheet.
+R_S, R_R, L_LS, L_LR, L_M, P, U, F = 1.9, 1.59, 0.0119, 0.0119, 0.173, 3, 380.0, 50.0
+BREAKDOWN_DATA_SHEET = 2.2 * 3000.0 / (955 * math.pi / 30)  # M_max/M_n · P_n/omega_n, N·m
+OMEGA_S = -2 * math.pi * F / P  # negative sense
+
+
+@pytest.fixture(scope="module")
+def motor_path():
+    assert MOTOR.exists(), f"{MOTOR} is missing: run scripts/build-fmus first"
+    return str(MOTOR)
+
+
+def static_moment(s):
+    """M(s) of the equivalent circuit by its Thevenin form, signed by the (negative) sense."""
+    w = 2 * math.pi * F
+    z_m, z_s = 1j * w * L_M, R_S + 1j * w * L_LS
+    v_th = U / math.sqrt(3) * z_m / (z_s + z_m)
+    z_th = z_s * z_m / (z_s + z_m)
+    return -3 * P * abs(v_th) ** 2 * R_R * s / (w * abs(s * (z_th + 1j * w * L_LR) + R_R) ** 2)
+
+
+def held(motor_path, omega, seconds, start=None, h=1e-3):
+    """M after `seconds` at a constant speed (the supply on from t = 0, never off)."""
+    md = read_model_description(motor_path)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(motor_path), modelIdentifier="InductionMotor", instanceName="held")
+    slave.instantiate()
+    slave.setupExperiment(startTime=0.0)
+    slave.setReal([vr["t_off"]], [1e6])
+    for name, value in (start or {}).items():
+        slave.setInteger([vr[name]], [value])
+    slave.enterInitializationMode()
+    slave.exitInitializationMode()
+    slave.setReal([vr["omega"]], [omega])
+    for n in range(round(seconds / h)):
+        slave.doStep(currentCommunicationPoint=n * h, communicationStepSize=h)
+    m = slave.getReal([vr["M"]])[0]
+    slave.terminate()
+    slave.freeInstance()
+    return m
+
+
+def test_fmpy_finds_no_problems_and_the_package_is_complete(motor_path):
+    assert validate_fmu(motor_path) == []
+    with zipfile.ZipFile(motor_path) as fmu:
+        assert sorted(fmu.namelist()) == ["binaries/linux64/InductionMotor.so", "documentation/index.html", "modelDescription.xml"]
+        page = fmu.read("documentation/index.html").decode()
+    md = read_model_description(motor_path)
+    assert md.guid in page and "@GUID@" not in page
+    for v in md.modelVariables:
+        assert v.description, f"{v.name} has a description"
+        if v.causality == "parameter":
+            assert f"<td>{v.name}</td>" in page, v.name
+
+
+@pytest.mark.parametrize("s", [0.02, 0.05, 0.2, 0.5, 1.0])
+def test_dq_at_a_held_speed_settles_on_its_static_curve(motor_path, s):
+    # The slowest electrical mode decays at about 5 1/s at standstill: 2 s settle it.
+    m = held(motor_path, OMEGA_S * (1 - s), 2.0)
+    assert abs(m - static_moment(s)) <= 0.02 * abs(static_moment(s)), (s, m, static_moment(s))
+
+
+def test_no_moment_at_synchronous_speed(motor_path):
+    assert abs(held(motor_path, OMEGA_S, 1.0)) < 1e-3 * BREAKDOWN_DATA_SHEET
+
+
+def test_the_breakdown_moment_is_the_data_sheets(motor_path):
+    curve = [abs(static_moment(k / 1000)) for k in range(1, 1000)]
+    s_k = (curve.index(max(curve)) + 1) / 1000
+    m_k = abs(held(motor_path, OMEGA_S * (1 - s_k), 1.0))
+    assert abs(m_k / BREAKDOWN_DATA_SHEET - 1) <= 0.10, (s_k, m_k, BREAKDOWN_DATA_SHEET)
+
+
+@pytest.mark.parametrize("omega", [0.0, -50.0, -78.54, -100.0, -104.72])
+def test_the_kloss_model_is_model_mds_characteristic(motor_path, omega):
+    s = (-104.72 - omega) / -104.72
+    expected = 2 * -60.0 * s * 0.25 / (s * s + 0.25 * 0.25)
+    assert held(motor_path, omega, 0.01, {"drive_model": 1}) == pytest.approx(expected, rel=1e-12, abs=1e-12)
