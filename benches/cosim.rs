@@ -14,10 +14,9 @@ use screen_model::{Inputs, Params, Settings, Simulator};
 const H: f64 = 1e-3;
 const STEPS: usize = 1000;
 
+/// The Kloss characteristic of MODEL.md with its defaults (negative drive sense).
 fn kloss(omega: f64) -> f64 {
-    let (omega_s, m_k, s_k) = (-104.72, -60.0, 0.25);
-    let s = (omega_s - omega) / omega_s;
-    2.0 * m_k * s * s_k / (s * s + s_k * s_k)
+    drives::Kloss::default().moment(omega)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {

@@ -10,11 +10,9 @@ const H: f64 = 1e-3;
 const END: f64 = 12.0;
 const WINDOW: f64 = 2.0;
 
-/// The Kloss characteristic of MODEL.md in the default (negative) drive sense.
+/// The Kloss characteristic of MODEL.md with its defaults (negative drive sense).
 fn kloss(omega: f64) -> f64 {
-    let (omega_s, m_k, s_k) = (-104.72, -60.0, 0.25);
-    let s = (omega_s - omega) / omega_s;
-    2.0 * m_k * s * s_k / (s * s + s_k * s_k)
+    drives::Kloss::default().moment(omega)
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
