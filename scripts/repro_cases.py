@@ -20,6 +20,9 @@ import measure
 
 STEP = 1e-3  # communication step, s (as scripts/main.py)
 OUTPUTS = ["x", "y", "alpha", "phi", "omega", "F_sieve", "x_layer1", "x_layer2", "x_layer3", "x_layer4"]
+# the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
+# sieve's under each column, sampled only for the traces of the column figures
+COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
 J_CN_20 = 0.15  # MODEL.md: the 20 kg case needs J_cn = 0.15 kg·m²
 DEFAULT_DRIVE = {"omega_s": 104.72, "m_k": 60.0, "s_k": 0.25, "sense": -1}
 MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # MODEL.md: the "increased resistance" of Table 3
@@ -59,17 +62,21 @@ def drive_of(spec, t_off=None):
     return master.kloss(omega_s=sense * d["omega_s"], m_k=sense * d["m_k"], s_k=d["s_k"], t_off=t_off)
 
 
-def simulate(fmu, spec, stop, t_off=None, record_from=0.0, every=1, reversal_after=None):
+def simulate(fmu, spec, stop, t_off=None, record_from=0.0, every=1, reversal_after=None, extra=(), rest=None):
     """Kloss drive and screen from the rest state to `stop` (or to the first sign change of
     omega after `reversal_after`). Returns (names, rows) sampled every `every` steps from
-    `record_from`, and running maxima of |q - q0| before and after t_off."""
+    `record_from`, and running maxima of |q - q0| before and after t_off. `extra` outputs are
+    sampled after OUTPUTS; a dict `rest` gets every output's value in the rest state."""
     screen = master.Slave(fmu_file(fmu), "screen", start_values(spec))
     drive = drive_of(spec, t_off)
-    refs = screen.refs(OUTPUTS)
+    outputs = OUTPUTS + list(extra)
+    refs = screen.refs(outputs)
     m_ref = screen.refs(["M"])
     i_omega = OUTPUTS.index("omega")
     idx = [OUTPUTS.index(n) for n in ("x", "y", "alpha")]
     values = screen.get(refs)
+    if rest is not None:
+        rest.update(zip(outputs, (float(v) for v in values)))
     q0 = np.array([values[i] for i in idx])
     dev = {"start_up": np.zeros(3), "coasting": np.zeros(3)}
     rows = []
@@ -98,14 +105,16 @@ def simulate(fmu, spec, stop, t_off=None, record_from=0.0, every=1, reversal_aft
         screen.step(t, STEP)
         values = screen.get(refs)
     screen.close()
-    return ["t", "M"] + OUTPUTS, rows, dev, t_end
+    return ["t", "M"] + outputs, rows, dev, t_end
 
 
 def steady_case(spec, fmu):
     """Steady state (MODEL.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
     stop = float(spec.get("stop", 12.0))
-    names, rows, _, _ = simulate(fmu, spec, stop, record_from=10.0 - 0.05)
+    rest = {}
+    extra = COLUMN_OUTPUTS if spec.get("trace") else ()
+    names, rows, _, _ = simulate(fmu, spec, stop, record_from=10.0 - 0.05, extra=extra, rest=rest)
     record = master.Record(names, rows)
     arr = record.array()
     t = arr[:, 0]
@@ -121,7 +130,9 @@ def steady_case(spec, fmu):
     out.update(stroke_measures(arr[sel], names))
     if spec.get("trace"):
         keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
-        out["trace"] = {n: arr[keep, names.index(n)].tolist() for n in ("t", "x", "y", "alpha", "phi", "F_sieve")}
+        out["trace"] = {n: arr[keep, names.index(n)].tolist()
+                        for n in ("t", "x", "y", "alpha", "phi", "F_sieve") + tuple(COLUMN_OUTPUTS)}
+        out["trace_rest"] = {n: rest[n] for n in COLUMN_OUTPUTS}
     return out
 
 

@@ -535,22 +535,28 @@ def figures(a, fig_dir):
             if not s or "trace" not in s:
                 continue
             tr = s["trace"]
+            rest = s.get("trace_rest", {})
             t = np.array(tr["t"])
-            y, al = np.array(tr["y"]), np.array(tr["alpha"])
-            fig, axes = plt.subplots(5, 1, figsize=(10, 9), sharex=True)
-            for j, p in enumerate(P_COLUMNS):
-                yp = y + p * al
-                axes[j].plot(t, 1e3 * (yp - yp.mean()), lw=0.8, label="sieve under the column, y + p_j·alpha")
-                axes[j].set_ylabel(f"column {j + 1}\n[mm]")
-                axes[j].grid(alpha=0.3)
-            axes[0].legend(loc="upper right", fontsize=8)
+            turns = abs(tr["phi"][-1] - tr["phi"][0]) / (2 * np.pi)
+            fig, axes = plt.subplots(5, 1, figsize=(10, 11), sharex=True)
+            for j in range(1, 5):
+                ax = axes[j - 1]
+                ys = np.array(tr[f"y_sieve{j}"]) - rest.get(f"y_sieve{j}", 0.0)
+                for i in range(1, 5):
+                    yi = np.array(tr[f"y_{i}{j}"]) - rest.get(f"y_{i}{j}", 0.0)
+                    ax.plot(t, 1e3 * yi, lw=0.8, color=f"C{i - 1}", label=f"feed element y_{i}{j} (layer {i})")
+                ax.plot(t, 1e3 * ys, lw=1.4, color="k", ls="--", label=f"sieve under the column, y_sieve{j}")
+                ax.set_ylabel(f"column {j}\n[mm]")
+                ax.grid(alpha=0.3)
+            axes[0].legend(loc="upper right", fontsize=7, ncol=5)
             axes[4].plot(t, tr["F_sieve"], lw=0.8, color="C3")
             axes[4].set_ylabel("F_sieve [N]")
             axes[4].set_xlabel("t [s]")
             axes[4].grid(alpha=0.3)
-            fig.suptitle(f"m_n = {m:.0f} kg, feed {100 * f:.0f} % of m_o, steady state: the sieve's normal displacement "
-                         f"under each feed column and the feed's load on the sieve\n(the feed elements' own displacements "
-                         f"y_ij are not outputs of the FMU)", fontsize=9)
+            fig.suptitle(f"m_n = {m:.0f} kg, feed {100 * f:.0f} % of m_o, steady state ({turns:.1f} vibrator revolutions "
+                         f"before 12 s): the normal displacements of the feed elements y_ij of each column (layer i from "
+                         f"the sieve up)\nagainst the sieve's y_sieve_j under them, each from its rest state; "
+                         f"bottom: the feed's load on the sieve", fontsize=9)
             fig.tight_layout()
             name = f"columns-{m:.0f}kg-feed{f:g}.png"
             fig.savefig(fig_dir / name, dpi=100)
@@ -664,9 +670,9 @@ def report(a, sens, calib, made, meta):
                 L.append(f"Vibrator speed through start-up, steady state and coasting, 0 % and 40 % feed (as the paper's "
                          f"Figs. 4 and 5), switch-off at 15 s: ![{name}](figures/{name})")
             else:
-                L.append(f"Steady state, the sieve's normal displacement under each feed column and the feed's load on "
-                         f"the sieve (as the paper's Figs. 6–15, without the feed elements' own displacements, which "
-                         f"the FMU does not output): ![{name}](figures/{name})")
+                L.append(f"Steady state, the normal displacements of the feed elements of each column against the "
+                         f"sieve's normal displacement under them, and the feed's load on the sieve (as the paper's "
+                         f"Figs. 6–15): ![{name}](figures/{name})")
             L.append("")
     # conclusions
     L.append("## The paper's conclusions")
@@ -752,8 +758,8 @@ DISAGREEMENT = {
     4: "—",
     5: "the paper's amplitudes have two significant digits: a 4 % difference between two of them is one unit in "
        "the last digit, so the ordering of small reductions is within its rounding.",
-    6: "the feed elements' displacements the paper plots are not outputs of the FMU; the verdict rests on the "
-       "periodicity of the feed's load on the sieve, an indirect measure.",
+    6: "the verdict rests on the periodicity of the feed's load on the sieve, an indirect measure of the flights "
+       "the paper judges from the feed elements' displacements (plotted in the column figures).",
     7: "the transport velocity depends on the sense of the body's orbit relative to the slope and on beta (neither given "
        "by the paper; see the sensitivity section), and the velocity of a light feed fluctuates from window to window.",
 }
