@@ -151,14 +151,20 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// Body trajectory `(x, y)` every millisecond over `window` from `start` under `settings`,
-/// with the wall time per simulated second and the right-hand sides per simulated second.
+/// A run of the work-precision study: the body's `(x, y)` every millisecond, the wall time per
+/// simulated second (median of three) and the right-hand sides per simulated second.
+struct Run {
+    trajectory: Vec<[f64; 2]>,
+    wall: f64,
+    rhs: f64,
+}
+
 fn trajectory(
     start: &Simulator,
     settings: Settings,
     drive: &dyn Fn(f64) -> f64,
     window: f64,
-) -> Result<(Vec<[f64; 2]>, f64, f64), Box<dyn std::error::Error>> {
+) -> Result<Run, Box<dyn std::error::Error>> {
     let mut walls = Vec::new();
     let mut out = Vec::new();
     let mut evals = 0;
@@ -174,7 +180,7 @@ fn trajectory(
         evals = sim.stats().rhs_evals;
     }
     walls.sort_by(f64::total_cmp);
-    Ok((out, walls[1], evals as f64 / window))
+    Ok(Run { trajectory: out, wall: walls[1], rhs: evals as f64 / window })
 }
 
 /// Error against a converged reference and cost, per integrator setting, for a light and a
@@ -191,9 +197,9 @@ fn work_precision(o: &Options, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn
         let p = Params { feed_ratio: feed, ..o.params };
         let mut start = Simulator::new(p, Settings::default())?;
         start.step_driven(8.0, |_, w| drive(w))?;
-        let (reference, _, _) = trajectory(&start, reference_settings, drive, 0.2)?;
+        let reference = trajectory(&start, reference_settings, drive, 0.2)?.trajectory;
         for (name, settings) in &configs {
-            let (run, wall, rhs) = trajectory(&start, *settings, drive, 0.2)?;
+            let Run { trajectory: run, wall, rhs } = trajectory(&start, *settings, drive, 0.2)?;
             let error = run.iter().zip(&reference).map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max);
             let (method, setting) = name.split_once(' ').unwrap_or((name, ""));
             println!("{feed},{method},{setting},{rhs:.0},{:.1},{error:.3e}", 1.0 / wall);
