@@ -22,6 +22,12 @@ pub enum ScreenError {
     },
     /// A step without a simulator: the instance was never initialized.
     NotInitialized,
+    /// An FMU state whose input value or rate is not finite or outside the input's range.
+    InputOutOfRange {
+        var: Var,
+        value: f64,
+        rate: f64,
+    },
 }
 
 impl fmt::Display for ScreenError {
@@ -35,6 +41,9 @@ impl fmt::Display for ScreenError {
             ScreenError::Integrator(i) => write!(f, "integrator = {i} names no method (1: events, 2: rk4)"),
             ScreenError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
             ScreenError::NotInitialized => f.write_str("the model was not initialized"),
+            ScreenError::InputOutOfRange { var, value, rate } => {
+                write!(f, "the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")
+            }
         }
     }
 }

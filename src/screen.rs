@@ -203,8 +203,13 @@ impl Model for Screen {
                 Home::Param(field) => *field(&mut v.params) = r.f64()?,
                 Home::Setting(field) => *field(&mut v.settings) = r.f64()?,
                 Home::Input { value, rate } => {
-                    *value(&mut v.inputs) = r.f64()?;
-                    *rate(&mut v.inputs) = r.f64()?;
+                    // The checks fmi2SetReal makes: a forged state must not slip past them.
+                    let (x, dx) = (r.f64()?, r.f64()?);
+                    if !(x.is_finite() && dx.is_finite() && variable.min <= x && x <= variable.max) {
+                        return Err(ScreenError::InputOutOfRange { var: variable.var, value: x, rate: dx });
+                    }
+                    *value(&mut v.inputs) = x;
+                    *rate(&mut v.inputs) = dx;
                 }
                 Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
                 Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),

@@ -91,8 +91,8 @@ pub struct CoupledRun {
 
 impl CoupledRun {
     pub fn new(params: Params, settings: Settings, motor: InductionMotor) -> Result<Self, ModelError> {
-        settings.validate().map_err(ModelError)?;
-        let model = Model::new(params).map_err(ModelError)?;
+        settings.validate().map_err(ModelError::Param)?;
+        let model = Model::new(params).map_err(ModelError::Param)?;
         let (screen, modes) = rest_state(&model);
         let mut y = [0.0; NC];
         y[..N].copy_from_slice(&screen);

@@ -15,13 +15,21 @@ use crate::state::*;
 use crate::switching::modes_from_rates;
 use crate::system::{error_scale, Driven, Excitation, Given, ScreenSystem};
 
-/// A parameter or setting that cannot be used.
+/// A machine that cannot be simulated.
 #[derive(Clone, Debug, PartialEq)]
-pub struct ModelError(pub ParamError);
+pub enum ModelError {
+    /// A parameter or setting out of its range.
+    Param(ParamError),
+    /// Parameters within their ranges whose rest state is not finite (absurd magnitudes).
+    NoRestState,
+}
 
 impl fmt::Display for ModelError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        self.0.fmt(f)
+        match self {
+            ModelError::Param(e) => e.fmt(f),
+            ModelError::NoRestState => f.write_str("the parameters give no finite rest state (absurd magnitudes?)"),
+        }
     }
 }
 impl std::error::Error for ModelError {}
@@ -107,10 +115,10 @@ pub struct Simulator {
 impl Simulator {
     /// A machine at its rest state at `t = 0`.
     pub fn new(params: Params, settings: Settings) -> Result<Self, ModelError> {
-        settings.validate().map_err(ModelError)?;
-        let model = Model::new(params).map_err(ModelError)?;
+        settings.validate().map_err(ModelError::Param)?;
+        let model = Model::new(params).map_err(ModelError::Param)?;
         let (y, modes) = rest_state(&model);
-        Ok(Simulator {
+        let sim = Simulator {
             model,
             settings,
             t: 0.0,
@@ -119,12 +127,16 @@ impl Simulator {
             inputs: Inputs::default(),
             integrator: Integrator::new(&settings),
             scale: error_scale(),
-        })
+        };
+        if !sim.is_finite() {
+            return Err(ModelError::NoRestState);
+        }
+        Ok(sim)
     }
 
     /// The same machine in the same state, continued with other integration settings.
     pub fn with_settings(&self, settings: Settings) -> Result<Self, ModelError> {
-        settings.validate().map_err(ModelError)?;
+        settings.validate().map_err(ModelError::Param)?;
         let c = Checkpoint { h: settings.max_step.min(1e-4), stats: Stats::default(), ..self.checkpoint() };
         Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c))
     }
@@ -201,6 +213,13 @@ impl Simulator {
             self.restore(&saved);
             StepError::Integration { t: saved.t, failure }
         })
+    }
+
+    /// The state and every output are finite.
+    pub(crate) fn is_finite(&self) -> bool {
+        let o = self.outputs();
+        let values = [o.energy, o.s1, o.s2, o.bearing_load, o.sieve_force];
+        self.y.iter().chain(values.iter()).all(|v| v.is_finite())
     }
 
     /// Sets the inputs the outputs are computed with, as an importer does between steps.

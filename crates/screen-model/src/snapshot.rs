@@ -137,7 +137,14 @@ impl Simulator {
         if !(t.is_finite() && h > 0.0 && y.iter().all(|v| v.is_finite())) {
             return Err(SnapshotError::Invalid("non-finite time, step or state".into()));
         }
-        *self = Simulator::rebuild(model, settings, inputs, &Checkpoint { t, y, modes, h, stats });
+        if !inputs.is_finite() {
+            return Err(SnapshotError::Invalid("non-finite inputs".into()));
+        }
+        let restored = Simulator::rebuild(model, settings, inputs, &Checkpoint { t, y, modes, h, stats });
+        if !restored.is_finite() {
+            return Err(SnapshotError::Invalid("the state gives non-finite outputs".into()));
+        }
+        *self = restored;
         Ok(())
     }
 }
