@@ -1,0 +1,142 @@
+//! What the FMI 2.0 standard says a call must return: the Co-Simulation state machine
+//! (section 4.2.4), and the check of one call's status and messages against it.
+
+use super::fmu::{Message, Status, DISCARD, ERROR, FATAL, OK, WARNING};
+use std::collections::BTreeMap;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum State {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    Terminated,
+    Error,
+}
+
+impl State {
+    pub const ALL: [State; 5] =
+        [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error];
+
+    /// The standard's name, as the FMU's messages use it.
+    pub fn name(self) -> &'static str {
+        match self {
+            State::Instantiated => "instantiated",
+            State::InitializationMode => "initializationMode",
+            State::StepComplete => "stepComplete",
+            State::Terminated => "terminated",
+            State::Error => "error",
+        }
+    }
+}
+
+use State::{
+    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepComplete as Step, Terminated as Term,
+};
+
+pub const ANY: &[State] = &[Inst, Init, Step, Term, Err_];
+pub const SETTABLE: &[State] = &[Inst, Init, Step];
+pub const GETTABLE: &[State] = &[Init, Step, Term, Err_];
+pub const STATUS: &[State] = &[Step, Term];
+pub const OUTPUT_DERIVATIVES: &[State] = &[Step, Term, Err_];
+/// The states in which a fixed parameter may be set (standard, section 3.2.3, footnote 7 of the
+/// Co-Simulation table); inputs are settable in every state of `SETTABLE`.
+pub const PARAMETER: &[State] = &[Inst, Init];
+
+/// The status a legal call must return.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Expect {
+    Is(Status),
+    /// Either, where the outcome depends on the physics (changed parameters, large inputs).
+    OkOrError,
+}
+
+/// The calls made and the statuses seen, by function and state.
+#[derive(Default, Debug)]
+pub struct Tally {
+    pub calls: BTreeMap<(&'static str, State), usize>,
+    pub outcomes: BTreeMap<(&'static str, Status), usize>,
+    pub statuses: [usize; 5],
+}
+
+impl Tally {
+    pub fn add(&mut self, other: &Tally) {
+        for (key, n) in &other.calls {
+            *self.calls.entry(*key).or_default() += n;
+        }
+        for (key, n) in &other.outcomes {
+            *self.outcomes.entry(*key).or_default() += n;
+        }
+        for (a, b) in self.statuses.iter_mut().zip(other.statuses) {
+            *a += b;
+        }
+    }
+
+    pub fn total(&self) -> usize {
+        self.statuses.iter().sum()
+    }
+
+    /// How many calls of `function` returned `status`.
+    pub fn outcome(&self, function: &str, status: Status) -> usize {
+        self.outcomes.iter().filter(|((f, s), _)| *f == function && *s == status).map(|(_, n)| n).sum()
+    }
+}
+
+/// Checks one call made in `state`; returns the state after it, or what went wrong.
+///
+/// An illegal call returns `fmi2Error` with the message "<function>: illegal call sequence: not
+/// allowed in state <state>"; any `fmi2Error` leads to the error state and names the function in
+/// a message; a call that does not fail logs no error; `fmi2Fatal` (a panic inside) never happens.
+#[allow(clippy::too_many_arguments)]
+pub fn check(
+    tally: &mut Tally,
+    function: &'static str,
+    allowed: &[State],
+    expect: Expect,
+    state: State,
+    status: Status,
+    messages: &[Message],
+    errors_logged: Option<bool>,
+) -> Result<State, String> {
+    *tally.calls.entry((function, state)).or_default() += 1;
+    let at = format!("{function} in state {}", state.name());
+    if !(OK..=FATAL).contains(&status) {
+        return Err(format!("{at}: status {status} is not an fmi2Status"));
+    }
+    tally.statuses[status as usize] += 1;
+    *tally.outcomes.entry((function, status)).or_default() += 1;
+    if status == FATAL || messages.iter().any(|m| m.0 == FATAL) {
+        return Err(format!("{at}: fmi2Fatal (an internal failure): {messages:?}"));
+    }
+    if status == WARNING {
+        return Err(format!("{at}: fmi2Warning, which this FMU never returns: {messages:?}"));
+    }
+    let errors: Vec<&str> = messages.iter().filter(|m| m.0 == ERROR).map(|m| m.1.as_str()).collect();
+    if !allowed.contains(&state) {
+        let expected = format!("{function}: illegal call sequence: not allowed in state {}", state.name());
+        if status != ERROR {
+            return Err(format!("{at}: an illegal call returned {status}, not fmi2Error"));
+        }
+        if errors_logged == Some(true) && !errors.contains(&expected.as_str()) {
+            return Err(format!("{at}: no message {expected:?}, got {errors:?}"));
+        }
+        return Ok(State::Error);
+    }
+    let fits = match expect {
+        Expect::Is(s) => status == s,
+        Expect::OkOrError => status == OK || status == ERROR,
+    };
+    if !fits {
+        return Err(format!("{at}: status {status}, expected {expect:?}; messages {errors:?}"));
+    }
+    if status == ERROR {
+        if errors_logged == Some(true) && !errors.iter().any(|e| e.starts_with(function)) {
+            return Err(format!("{at}: fmi2Error without a message naming the function: {messages:?}"));
+        }
+        return Ok(State::Error);
+    }
+    if !errors.is_empty() {
+        return Err(format!("{at}: status {status} but error messages {errors:?}"));
+    }
+    debug_assert!(status == OK || status == DISCARD);
+    Ok(state)
+}
