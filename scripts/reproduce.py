@@ -544,20 +544,21 @@ def figures(a, fig_dir):
                 ys = np.array(tr[f"y_sieve{j}"]) - rest.get(f"y_sieve{j}", 0.0)
                 for i in range(1, 5):
                     yi = np.array(tr[f"y_{i}{j}"]) - rest.get(f"y_{i}{j}", 0.0)
-                    ax.plot(t, 1e3 * yi, lw=0.8, color=f"C{i - 1}", label=f"feed element y_{i}{j} (layer {i})")
-                ax.plot(t, 1e3 * ys, lw=1.4, color="k", ls="--", label=f"sieve under the column, y_sieve{j}")
-                ax.set_ylabel(f"column {j}\n[mm]")
+                    ax.plot(t, 1e3 * yi, lw=0.8, color=f"C{i - 1}", label=f"layer {i}: y_{i}j")
+                ax.plot(t, 1e3 * ys, lw=1.4, color="k", ls="--", label="sieve under the column: y_sieve_j")
+                ax.set_ylabel(f"column j = {j}\n[mm]")
                 ax.grid(alpha=0.3)
-            axes[0].legend(loc="upper right", fontsize=7, ncol=5)
+            handles, labels = axes[0].get_legend_handles_labels()
+            fig.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.955), ncol=5, fontsize=8, frameon=False)
             axes[4].plot(t, tr["F_sieve"], lw=0.8, color="C3")
             axes[4].set_ylabel("F_sieve [N]")
             axes[4].set_xlabel("t [s]")
             axes[4].grid(alpha=0.3)
             fig.suptitle(f"m_n = {m:.0f} kg, feed {100 * f:.0f} % of m_o, steady state ({turns:.1f} vibrator revolutions "
-                         f"before 12 s): the normal displacements of the feed elements y_ij of each column (layer i from "
-                         f"the sieve up)\nagainst the sieve's y_sieve_j under them, each from its rest state; "
-                         f"bottom: the feed's load on the sieve", fontsize=9)
-            fig.tight_layout()
+                         f"before 12 s): normal displacements of the feed elements\nof each column (layer i from the "
+                         f"sieve up) against the sieve's under them, each from its rest state; bottom: the feed's load "
+                         f"on the sieve", fontsize=9)
+            fig.tight_layout(rect=(0, 0, 1, 0.935))
             name = f"columns-{m:.0f}kg-feed{f:g}.png"
             fig.savefig(fig_dir / name, dpi=100)
             plt.close(fig)
