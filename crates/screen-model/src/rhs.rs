@@ -38,6 +38,55 @@ pub struct Forces {
     pub sieve_normal: f64,
 }
 
+/// Four equal bodies stacked on a moving base (a feed column's elements normal to the riddle,
+/// or the layers along it), each joint either held (stuck or sticking: its force is the
+/// constraint's) or with a force of its own. Bodies joined by held joints move as one block; a
+/// block held to the base moves with it.
+struct Chain<'a> {
+    /// `held[c]`: joint c (under body c; joint 0 on the base) is held.
+    held: [bool; 4],
+    /// The base's acceleration, affine in the body's.
+    base: Affine,
+    /// Mass of one body, and `1/(n·mass)` for blocks of n = 1..4.
+    mass: f64,
+    inv_mass: &'a [f64; 4],
+    /// The field's acceleration along the chain (gravity's component).
+    gravity: f64,
+}
+
+impl Chain<'_> {
+    /// The force on each body from below (joint c) and each body's acceleration, given the
+    /// force of a joint that is not held.
+    fn solve(&self, mut free_force: impl FnMut(usize) -> Affine) -> ([Affine; 4], [Affine; 4]) {
+        let mut force = [Affine::ZERO; 4];
+        let mut acc = [Affine::ZERO; 4];
+        let mut above = Affine::ZERO;
+        let mut top = 4;
+        while top > 0 {
+            let hi = top - 1;
+            let mut lo = hi;
+            while lo > 0 && self.held[lo] {
+                lo -= 1;
+            }
+            let on_base = lo == 0 && self.held[0];
+            let block = if on_base {
+                self.base
+            } else {
+                force[lo] = free_force(lo);
+                (force[lo] - above) * self.inv_mass[hi - lo] + self.gravity
+            };
+            // A held joint carries what the bodies above it need.
+            for c in (if on_base { lo } else { lo + 1 })..=hi {
+                force[c] = (block + -self.gravity) * ((hi - c + 1) as f64 * self.mass) + above;
+            }
+            acc[lo..=hi].fill(block);
+            above = force[lo];
+            top = lo;
+        }
+        (force, acc)
+    }
+}
+
 /// What moves: contact penetrations and rates, slip rates, ropes, bearing's relative rate.
 #[derive(Clone, Copy)]
 struct Motion<'a> {
@@ -125,32 +174,14 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
             }
         };
         let sieve = Affine::along([0.0, 1.0, lever, 0.0]);
-        let mut above = Affine::ZERO;
-        let mut top = LAYERS;
-        while top > 0 {
-            let hi = top - 1;
-            let mut lo = hi;
-            while lo > 0 && stuck(lo) {
-                lo -= 1;
-            }
-            let on_sieve = lo == 0 && stuck(0);
-            let acc = if on_sieve {
-                sieve
-            } else {
-                force[j][lo] = Affine::constant(free_force(lo));
-                (force[j][lo] - above) * m.inv_elem_mass[hi - lo] + -g_normal
-            };
-            let first_stuck = if on_sieve { lo } else { lo + 1 };
-            for c in first_stuck..=hi {
-                let mass = (hi - c + 1) as f64 * m.m_elem;
-                force[j][c] = (acc + g_normal) * mass + above;
-            }
-            for e in &mut elem_acc[j][lo..=hi] {
-                *e = acc;
-            }
-            above = force[j][lo];
-            top = lo;
-        }
+        let chain = Chain {
+            held: [0, 1, 2, 3].map(stuck),
+            base: sieve,
+            mass: m.m_elem,
+            inv_mass: &m.inv_elem_mass,
+            gravity: -g_normal,
+        };
+        (force[j], elem_acc[j]) = chain.solve(|c| Affine::constant(free_force(c)));
     }
 
     // Feed along the riddle: friction forces and layer accelerations.
@@ -172,35 +203,15 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         Some(Friction::SlipPositive) => 1.0,
         Some(_) => -1.0,
     };
-    let mut traction = [Affine::ZERO; LAYERS];
-    let mut layer_acc = [Affine::ZERO; LAYERS];
     let sieve_along = Affine::along([1.0, 0.0, -p.w, 0.0]);
-    let mut above = Affine::ZERO;
-    let mut top = LAYERS;
-    while top > 0 {
-        let hi = top - 1;
-        let mut lo = hi;
-        while lo > 0 && stick(lo) {
-            lo -= 1;
-        }
-        let on_sieve = lo == 0 && stick(0);
-        let acc = if on_sieve {
-            sieve_along
-        } else {
-            traction[lo] = normal[lo] * friction_force(p.mu, 1.0, slip_branch(lo));
-            (traction[lo] - above) * m.inv_layer_mass[hi - lo] + g_along
-        };
-        let first_stuck = if on_sieve { lo } else { lo + 1 };
-        for c in first_stuck..=hi {
-            let mass = (hi - c + 1) as f64 * m.m_layer;
-            traction[c] = (acc + -g_along) * mass + above;
-        }
-        for l in &mut layer_acc[lo..=hi] {
-            *l = acc;
-        }
-        above = traction[lo];
-        top = lo;
-    }
+    let chain = Chain {
+        held: [0, 1, 2, 3].map(stick),
+        base: sieve_along,
+        mass: m.m_layer,
+        inv_mass: &m.inv_layer_mass,
+        gravity: g_along,
+    };
+    let (traction, layer_acc) = chain.solve(|c| normal[c] * friction_force(p.mu, 1.0, slip_branch(c)));
 
     // The body feels −F0_j at the sieve point under column j and −T0 along the sieve.
     let mut push = |jac: [f64; 4], f: &Affine| {
