@@ -35,8 +35,8 @@ pub fn mass_matrix(m: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
 pub struct BodyLoads {
     /// `S1x + S2x`, `S1y + S2y`, and the ropes' moment `h·(S1x + S2x) + a·(S1y − S2y)`.
     pub rope: [f64; 3],
-    /// `M_o`: bearing resistance (eq. 2g).
-    pub m_o: f64,
+    /// `M_o`: bearing resistance moment (eq. 2g).
+    pub bearing_moment: f64,
     /// `M`: drive moment.
     pub m: f64,
     /// `Q_x`, `Q_y`: feeding and discharge forces.
@@ -54,9 +54,9 @@ pub fn b_vector(m: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads) -> 
     Vector4::new(
         mt * gx - centrifugal * c + loads.rope[0] + loads.q_x,
         -mt * p.g * m.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
-        p.h_o * (p.m_n * gx - centrifugal * c) + loads.m_o + loads.rope[2],
+        p.h_o * (p.m_n * gx - centrifugal * c) + loads.bearing_moment + loads.rope[2],
         // cos(phi + beta), expanded to save a second cosine.
-        loads.m - loads.m_o - p.m_n * p.g * p.e * (c * m.cos_beta - s * m.sin_beta),
+        loads.m - loads.bearing_moment - p.m_n * p.g * p.e * (c * m.cos_beta - s * m.sin_beta),
     )
 }
 

@@ -4,19 +4,20 @@
 //!
 //! Where each equation lives:
 //! - eq. 2a–2f (body and vibrator, `P_x`, `P_y` eliminated): [`body`]
-//! - eq. 2g (bearing), eq. 6 (rope hysteresis), eq. 12–17 (impact law, friction): [`laws`]
+//! - eq. 2g (bearing), eq. 6 (rope hysteresis), eq. 12–17 (impact law, friction), each law
+//!   with its modes, switching functions and transitions: [`laws`]
 //! - eq. 7–11 (rope elongation, swing, force components): [`ropes`]
-//! - eq. 18–19 (feed elements and layers) and their coupling to the body: [`rhs`]
+//! - eq. 18–19 (feed elements and layers): [`feed`]; their coupling to the body: [`rhs`]
 //! - the stuck and stick modes and their switching: [`modes`], [`switching`]
 //! - the rest state: [`rest`]; energy: [`energy`]
 #![forbid(unsafe_code)]
 // The kernels index states, stages and columns the way the equations do.
 #![allow(clippy::needless_range_loop)]
 
-mod affine;
 pub mod body;
 pub mod coupled;
 pub mod energy;
+pub mod feed;
 pub mod integrate;
 pub mod laws;
 pub mod measure;

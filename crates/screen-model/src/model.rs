@@ -1,5 +1,6 @@
 //! The parameters with the constants derived from them once, shared by every evaluation.
 
+use crate::feed::Stack;
 use crate::params::{ParamError, Params};
 
 /// A validated machine: parameters and the constants every right-hand side needs.
@@ -15,9 +16,11 @@ pub struct Model {
     pub m_elem: f64,
     /// `M_i = Σ_j m_ij`: mass of one feed layer, kg.
     pub m_layer: f64,
-    /// `1/(n·m_ij)` and `1/(n·M_i)` for blocks of n = 1..4 elements or layers, 1/kg.
-    pub inv_elem_mass: [f64; 4],
-    pub inv_layer_mass: [f64; 4],
+    /// The blocks of n = 1..4 elements of a column and of layers.
+    pub elements: Stack,
+    pub layers: Stack,
+    /// `kc` of each contact level: `k0` under layer 1, `k1` between layers, N/m.
+    pub kc: [f64; 4],
     /// `p_j`: lever of feed column j about `c_o`, m.
     pub lever: [f64; 4],
     /// Velocity hysteresis of the switching functions, m/s or rad/s.
@@ -39,8 +42,9 @@ impl Model {
             s0: p.m() * p.g / (2.0 * p.k),
             m_elem,
             m_layer: 4.0 * m_elem,
-            inv_elem_mass: [1.0, 2.0, 3.0, 4.0].map(|n| 1.0 / (n * m_elem)),
-            inv_layer_mass: [1.0, 2.0, 3.0, 4.0].map(|n| 1.0 / (n * 4.0 * m_elem)),
+            elements: Stack::of(m_elem),
+            layers: Stack::of(4.0 * m_elem),
+            kc: [p.k0, p.k1, p.k1, p.k1],
             lever: p.p(),
             eps_v: 1e-10,
             eps_f: 1e-7 * m_elem * p.g,
@@ -55,10 +59,6 @@ impl Model {
 
     /// Stiffness of contact level `c`: `k0` under layer 1, `k1` between layers.
     pub fn contact_stiffness(&self, c: usize) -> f64 {
-        if c == 0 {
-            self.p.k0
-        } else {
-            self.p.k1
-        }
+        self.kc[c]
     }
 }

@@ -5,43 +5,8 @@
 //! friction interface can *stick* (no slip while the force needed stays within `mu·ΣF`):
 //! these are the sliding modes of the literal laws, made states of their own.
 
+pub use crate::laws::{Contact, Friction, Rope};
 use crate::state::{COLUMNS, LAYERS};
-
-/// Mode of one normal contact: under layer 1 (level 0) or between layers (levels 1..3).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum Contact {
-    /// Gap open, no force.
-    Free = 0,
-    /// `F = kc·d`, penetration growing.
-    Compressing = 1,
-    /// `F = R²·kc·d`, penetration shrinking.
-    Restoring = 2,
-    /// Penetration held, force is the constraint's.
-    Stuck = 3,
-}
-
-/// Mode of one friction interface (level 0: sieve–layer 1; level i: layer i–layer i+1).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum Friction {
-    /// The upper layer slips down the slope's negative direction relative to the lower.
-    SlipNegative = 0,
-    /// No slip; the force is the constraint's.
-    Stick = 1,
-    SlipPositive = 2,
-}
-
-/// Branch of a rope's hysteresis (eq. 6).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-pub enum Rope {
-    Loading = 0,
-    Unloading = 1,
-    /// Elongation held still, the tension between the branches: the sliding mode of the
-    /// hysteresis near rest.
-    Held = 2,
-}
 
 /// The modes of the whole machine.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

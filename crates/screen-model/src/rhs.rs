@@ -1,18 +1,17 @@
 //! The right-hand side of the whole machine: body, vibrator, ropes and feed.
 //!
-//! Feed (MODEL.md, "Feed: layers and columns", eq. 12–19): elements joined by stuck
-//! contacts move as one block, layers joined by sticking interfaces likewise; a block
-//! standing on the sieve moves with it, so its constraint forces are affine in the body's
-//! accelerations and enter the body's 4×4 system through the sieve's Jacobians. The
-//! system is solved once per evaluation (cluster elimination).
+//! The feed's blocks ([`crate::feed`]) that stand on the sieve move with the body, so their
+//! constraint forces are affine in the body's accelerations and enter the body's 4×4 system
+//! through the sieve's Jacobians; the system is solved once per evaluation.
 
 use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 
-use crate::affine::Affine;
 use crate::body::{b_vector, mass_matrix, solve_unpivoted, BodyLoads};
-use crate::laws::{bearing_moment, friction_force, impact_branch, impact_force, rope_branch, rope_tension, sgn};
+use crate::feed::{Column, Layers, Lin};
+use crate::laws::contact::EPS_GAP;
+use crate::laws::{bearing, impact_force, rope, rope_tension, sgn, Contact, Friction, Rope};
 use crate::model::Model;
-use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
+use crate::modes::{g_contact, g_friction, g_rope, Modes, G_BEARING, NG};
 use crate::ropes;
 use crate::state::*;
 
@@ -32,202 +31,185 @@ pub struct Forces {
     pub qdd: Vector4<f64>,
     /// `S1`, `S2`: rope tensions, N.
     pub s: [f64; 2],
-    /// `M_o`: bearing resistance, N·m.
-    pub m_o: f64,
+    /// `M_o`: bearing resistance moment, N·m.
+    pub bearing_moment: f64,
     /// `ΣF0_j`: normal force of the feed on the sieve, N.
     pub sieve_normal: f64,
 }
 
-/// Four equal bodies stacked on a moving base (a feed column's elements normal to the riddle,
-/// or the layers along it), each joint either held (stuck or sticking: its force is the
-/// constraint's) or with a force of its own. Bodies joined by held joints move as one block; a
-/// block held to the base moves with it.
-struct Chain<'a> {
-    /// `held[c]`: joint c (under body c; joint 0 on the base) is held.
-    held: [bool; 4],
-    /// The base's acceleration, affine in the body's.
-    base: Affine,
-    /// Mass of one body, and `1/(n·mass)` for blocks of n = 1..4.
-    mass: f64,
-    inv_mass: &'a [f64; 4],
-    /// The field's acceleration along the chain (gravity's component).
-    gravity: f64,
+/// What moves, from the state alone: what every switching function that is not bounded by
+/// a force needs.
+#[derive(Clone, Copy, Debug)]
+pub struct Motion {
+    /// Penetration `d` of each contact, `[column][level]`, m, and its rate, m/s.
+    pub pen: [[f64; LAYERS]; COLUMNS],
+    pub pen_rate: [[f64; LAYERS]; COLUMNS],
+    /// Slip velocity of each layer against what is below it, m/s.
+    pub slip: [f64; LAYERS],
+    pub ropes: ropes::RopeKinematics,
+    /// `phid − alphad`: the bearing's relative speed, rad/s.
+    pub rel: f64,
 }
 
-impl Chain<'_> {
-    /// The force on each body from below (joint c) and each body's acceleration, given the
-    /// force of a joint that is not held.
-    fn solve(&self, mut free_force: impl FnMut(usize) -> Affine) -> ([Affine; 4], [Affine; 4]) {
-        let mut force = [Affine::ZERO; 4];
-        let mut acc = [Affine::ZERO; 4];
-        let mut above = Affine::ZERO;
-        let mut top = 4;
-        while top > 0 {
-            let hi = top - 1;
-            let mut lo = hi;
-            while lo > 0 && self.held[lo] {
-                lo -= 1;
+impl Motion {
+    pub fn of(m: &Model, y: &State) -> Motion {
+        let mut pen = [[0.0; LAYERS]; COLUMNS];
+        let mut pen_rate = [[0.0; LAYERS]; COLUMNS];
+        for j in 0..COLUMNS {
+            let lever = m.lever[j];
+            let (mut below, mut below_rate) = (y[Y] + lever * y[ALPHA], y[Y + RATE] + lever * y[ALPHA + RATE]);
+            for c in 0..LAYERS {
+                let (pos, rate) = (y[y_elem(c, j)], y[yd_elem(c, j)]);
+                pen[j][c] = below - pos;
+                pen_rate[j][c] = below_rate - rate;
+                (below, below_rate) = (pos, rate);
             }
-            let on_base = lo == 0 && self.held[0];
-            let block = if on_base {
-                self.base
-            } else {
-                force[lo] = free_force(lo);
-                (force[lo] - above) * self.inv_mass[hi - lo] + self.gravity
-            };
-            // A held joint carries what the bodies above it need.
-            for c in (if on_base { lo } else { lo + 1 })..=hi {
-                force[c] = (block + -self.gravity) * ((hi - c + 1) as f64 * self.mass) + above;
-            }
-            acc[lo..=hi].fill(block);
-            above = force[lo];
-            top = lo;
         }
-        (force, acc)
+        let mut slip = [0.0; LAYERS];
+        let mut lower = y[X + RATE] - m.p.w * y[ALPHA + RATE];
+        for (c, v) in slip.iter_mut().enumerate() {
+            *v = y[xd_layer(c)] - lower;
+            lower = y[xd_layer(c)];
+        }
+        let q = [y[X], y[Y], y[ALPHA]];
+        let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
+        Motion { pen, pen_rate, slip, ropes: ropes::kinematics(m, q, qd), rel: y[PHI + RATE] - y[ALPHA + RATE] }
+    }
+
+    /// Fills the switching functions of the modes that the motion alone bounds (INTEGRATOR.md,
+    /// "Events"); those of stuck contacts, sticking interfaces and held ropes are left as
+    /// they are. True if any of those is in force.
+    pub fn switching(&self, m: &Model, md: &Modes, g: &mut [f64; NG]) -> bool {
+        let (ev, elastic) = (m.eps_v, m.elastic_contacts());
+        let mut by_force = false;
+        for j in 0..COLUMNS {
+            for c in 0..LAYERS {
+                match md.contact[j][c].switching_by_motion(self.pen[j][c], self.pen_rate[j][c], elastic, ev) {
+                    Some((a, b)) => (g[g_contact(j, c, 0)], g[g_contact(j, c, 1)]) = (a, b),
+                    None => by_force = true,
+                }
+            }
+        }
+        for c in 0..LAYERS {
+            match md.friction[c].switching_by_motion(self.slip[c], ev) {
+                Some((a, b)) => (g[g_friction(c, 0)], g[g_friction(c, 1)]) = (a, b),
+                None => by_force = true,
+            }
+        }
+        for i in 0..2 {
+            match md.rope[i].switching_by_motion(self.ropes.fd[i], ev) {
+                Some((a, b)) => (g[g_rope(i, 0)], g[g_rope(i, 1)]) = (a, b),
+                None => by_force = true,
+            }
+            g[g_rope(i, 2)] = rope::switching_taut(md.rope_taut[i], m.s0 + self.ropes.f[i], EPS_GAP);
+        }
+        g[G_BEARING] = bearing::switching(md.bearing, self.rel, ev);
+        by_force
     }
 }
-
-/// What moves: contact penetrations and rates, slip rates, ropes, bearing's relative rate.
-#[derive(Clone, Copy)]
-struct Motion<'a> {
-    pen: &'a [[f64; LAYERS]; COLUMNS],
-    pen_rate: &'a [[f64; LAYERS]; COLUMNS],
-    slip: &'a [f64; LAYERS],
-    rk: &'a ropes::RopeKinematics,
-    rel: f64,
-}
-
-/// The forces the modes bound: contacts, normal loads of the interfaces, tractions, ropes.
-#[derive(Clone, Copy)]
-struct FeedLoads<'a> {
-    forces: &'a [[f64; LAYERS]; COLUMNS],
-    normal: &'a [Affine; LAYERS],
-    qdd: &'a Vector4<f64>,
-    tractions: &'a [f64; LAYERS],
-    s: &'a [f64; 2],
-}
-
-/// Penetration of a contact beyond which a closing gap counts as touching, m.
-pub const EPS_GAP: f64 = 1e-13;
 
 /// Evaluates `dy = f(y)` under the given laws and fills the switching functions `g` of the
 /// modes (positive while a mode holds; with the literal law, `g` is left as it is).
 pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State, g: &mut [f64; NG]) -> Forces {
     let p = &m.p;
-    let modes = match law {
-        Law::Modal(md) => Some(md),
-        Law::Literal => None,
-    };
-    let q = [y[X], y[Y], y[ALPHA]];
-    let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
+    let motion = Motion::of(m, y);
+    let Motion { pen, pen_rate, slip, ropes: rk, rel } = &motion;
+    let rel = *rel;
     let (phi, phid) = (y[PHI], y[PHI + RATE]);
-    let g_normal = p.g * m.cos_beta;
-    let g_along = p.g * m.sin_beta;
 
     // Ropes (eq. 6–11) and bearing (eq. 2g).
-    let rk = ropes::kinematics(m, q, qd);
-    let held = modes.map_or([false; 2], |md| md.rope.map(|r| r == Rope::Held));
     let mut s = [0.0; 2];
+    let mut held_rope = [false; 2];
     for i in 0..2 {
-        s[i] = match modes.map(|md| (md.rope[i], md.rope_taut[i])) {
-            None => rope_tension(rk.f[i], m.s0, p.k, p.psi, sgn(rk.fd[i])),
-            Some((_, false)) => 0.0,
-            Some((Rope::Loading, true)) => rope_branch(rk.f[i], m.s0, p.k, p.psi, 1.0),
-            Some((Rope::Unloading, true)) => rope_branch(rk.f[i], m.s0, p.k, p.psi, -1.0),
+        s[i] = match law {
+            Law::Literal => rope_tension(rk.f[i], m.s0, p.k, p.psi, sgn(rk.fd[i])),
+            Law::Modal(md) if !md.rope_taut[i] => 0.0,
             // A held rope's tension is the constraint's, found with the accelerations.
-            Some((Rope::Held, true)) => 0.0,
+            Law::Modal(md) => md.rope[i].tension(rk.f[i], m.s0, p.k, p.psi).unwrap_or_else(|| {
+                held_rope[i] = true;
+                0.0
+            }),
         };
     }
-    let rel = phid - qd[2];
-    let bearing_branch = modes.map_or(sgn(rel), |md| f64::from(md.bearing));
-    let m_o = bearing_moment(p.c, p.m_r, phid, bearing_branch);
-    let loads =
-        BodyLoads { rope: ropes::generalized_force(m, s, rk.delta), m_o, m: load.m, q_x: load.q_x, q_y: load.q_y };
+    let bearing_branch = match law {
+        Law::Literal => sgn(rel),
+        Law::Modal(md) => f64::from(md.bearing),
+    };
+    let m_o = bearing::bearing_moment(p.c, p.m_r, phid, bearing_branch);
+    let loads = BodyLoads {
+        rope: ropes::generalized_force(m, s, rk.delta),
+        bearing_moment: m_o,
+        m: load.m,
+        q_x: load.q_x,
+        q_y: load.q_y,
+    };
     let trig = phi.sin_cos();
     let mut a = mass_matrix(m, trig);
     let mut b = b_vector(m, trig, phid, &loads);
 
-    // Feed normal to the riddle: contact forces and element accelerations per column.
-    let mut pen = [[0.0; LAYERS]; COLUMNS];
-    let mut pen_rate = [[0.0; LAYERS]; COLUMNS];
-    let mut force = [[Affine::ZERO; LAYERS]; COLUMNS];
-    let mut elem_acc = [[Affine::ZERO; LAYERS]; COLUMNS];
+    // Feed normal to the riddle (eq. 18): each column's contact forces.
+    let g_normal = p.g * m.cos_beta;
+    let mut columns = [Column::default(); COLUMNS];
     for j in 0..COLUMNS {
-        let lever = m.lever[j];
+        let mut held = [false; LAYERS];
+        let mut free = [0.0; LAYERS];
         for c in 0..LAYERS {
-            let (below, below_rate) = if c == 0 {
-                (q[1] + lever * q[2], qd[1] + lever * qd[2])
-            } else {
-                (y[y_elem(c - 1, j)], y[yd_elem(c - 1, j)])
+            let (d, kc) = (pen[j][c], m.kc[c]);
+            free[c] = match law {
+                Law::Literal => impact_force(d, kc, p.r, sgn(pen_rate[j][c])),
+                Law::Modal(md) => md.contact[j][c].force(d, kc, p.r).unwrap_or_else(|| {
+                    held[c] = true;
+                    0.0
+                }),
             };
-            pen[j][c] = below - y[y_elem(c, j)];
-            pen_rate[j][c] = below_rate - y[yd_elem(c, j)];
         }
-        let stuck = |c: usize| modes.is_some_and(|md| md.contact[j][c] == Contact::Stuck);
-        let free_force = |c: usize| {
-            let (d, kc) = (pen[j][c], m.contact_stiffness(c));
-            match modes.map(|md| md.contact[j][c]) {
-                None => impact_force(d, kc, p.r, sgn(pen_rate[j][c])),
-                Some(Contact::Compressing) => impact_branch(d, kc, p.r, 1.0),
-                Some(Contact::Restoring) => impact_branch(d, kc, p.r, -1.0),
-                Some(_) => 0.0,
-            }
-        };
-        let sieve = Affine::along([0.0, 1.0, lever, 0.0]);
-        let chain = Chain {
-            held: [0, 1, 2, 3].map(stuck),
-            base: sieve,
-            mass: m.m_elem,
-            inv_mass: &m.inv_elem_mass,
-            gravity: -g_normal,
-        };
-        (force[j], elem_acc[j]) = chain.solve(|c| Affine::constant(free_force(c)));
+        columns[j].solve(&held, &free, &m.elements, g_normal);
     }
 
-    // Feed along the riddle: friction forces and layer accelerations.
-    let mut normal = [Affine::ZERO; LAYERS];
+    // Feed along the riddle (eq. 19): the normal load of each interface, affine in
+    // (ydd, alphadd) through the columns on the sieve, and the layers' tractions.
+    let mut normal = [Lin::ZERO; LAYERS];
     for (c, n) in normal.iter_mut().enumerate() {
-        for column in &force {
-            *n = *n + column[c];
+        for (col, lever) in columns.iter().zip(m.lever) {
+            n.c += col.offset[c];
+            n.y += col.slope[c];
+            n.alpha += col.slope[c] * lever;
         }
     }
-    let sieve_rate = qd[0] - p.w * qd[2];
-    let mut slip = [0.0; LAYERS];
-    for (c, v) in slip.iter_mut().enumerate() {
-        let lower = if c == 0 { sieve_rate } else { y[xd_layer(c - 1)] };
-        *v = y[xd_layer(c)] - lower;
+    let mut held = [false; LAYERS];
+    let mut free = [Lin::ZERO; LAYERS];
+    for c in 0..LAYERS {
+        let branch = match law {
+            Law::Literal => Some(sgn(slip[c])),
+            Law::Modal(md) => md.friction[c].branch(),
+        };
+        match branch {
+            Some(branch) => free[c] = normal[c] * (-p.mu * branch),
+            None => held[c] = true,
+        }
     }
-    let stick = |c: usize| modes.is_some_and(|md| md.friction[c] == Friction::Stick);
-    let slip_branch = |c: usize| match modes.map(|md| md.friction[c]) {
-        None => sgn(slip[c]),
-        Some(Friction::SlipPositive) => 1.0,
-        Some(_) => -1.0,
-    };
-    let sieve_along = Affine::along([1.0, 0.0, -p.w, 0.0]);
-    let chain = Chain {
-        held: [0, 1, 2, 3].map(stick),
-        base: sieve_along,
-        mass: m.m_layer,
-        inv_mass: &m.inv_layer_mass,
-        gravity: g_along,
-    };
-    let (traction, layer_acc) = chain.solve(|c| normal[c] * friction_force(p.mu, 1.0, slip_branch(c)));
+    let sieve_along = Lin { x: 1.0, alpha: -p.w, ..Lin::ZERO };
+    let layers = Layers::solve(&held, &free, sieve_along, &m.layers, p.g * m.sin_beta);
 
     // The body feels −F0_j at the sieve point under column j and −T0 along the sieve.
-    let mut push = |jac: [f64; 4], f: &Affine| {
-        for r in 0..4 {
-            b[r] -= jac[r] * f.c;
-            for k in 0..4 {
-                a[(r, k)] += jac[r] * f.q[k];
-            }
-        }
-    };
-    for (j, column) in force.iter().enumerate() {
-        push([0.0, 1.0, m.lever[j], 0.0], &column[0]);
+    for (col, lever) in columns.iter().zip(m.lever) {
+        let (k, f) = (col.slope[0], col.offset[0]);
+        a[(1, 1)] += k;
+        a[(1, 2)] += k * lever;
+        a[(2, 1)] += k * lever;
+        a[(2, 2)] += k * lever * lever;
+        b[1] -= f;
+        b[2] -= f * lever;
     }
-    push([1.0, 0.0, -p.w, 0.0], &traction[0]);
-    let qdd = if held[0] || held[1] {
-        solve_with_held_ropes(m, &a, &b, &rk, held, &mut s)
+    let t0 = layers.traction[0];
+    for (r, jac) in [(0, 1.0), (2, -p.w)] {
+        a[(r, 0)] += jac * t0.x;
+        a[(r, 1)] += jac * t0.y;
+        a[(r, 2)] += jac * t0.alpha;
+        b[r] -= jac * t0.c;
+    }
+    let qdd = if held_rope[0] || held_rope[1] {
+        solve_with_held_ropes(m, &a, &b, rk, held_rope, &mut s)
     } else {
         solve_unpivoted(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
     };
@@ -237,41 +219,87 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         dy[k] = y[k + RATE];
         dy[k + RATE] = qdd[k];
     }
+    let (xdd, ydd, alphadd) = (qdd[0], qdd[1], qdd[2]);
     let mut impact_loss = 0.0;
     let mut forces = [[0.0; LAYERS]; COLUMNS];
     for j in 0..COLUMNS {
-        for i in 0..LAYERS {
-            dy[y_elem(i, j)] = y[yd_elem(i, j)];
-            dy[yd_elem(i, j)] = elem_acc[j][i].at(&qdd);
-            let f = force[j][i].at(&qdd);
-            forces[j][i] = f;
+        let sieve_acc = ydd + m.lever[j] * alphadd;
+        for c in 0..LAYERS {
+            let (acc, f) = columns[j].at(c, sieve_acc);
+            dy[y_elem(c, j)] = y[yd_elem(c, j)];
+            dy[yd_elem(c, j)] = acc;
+            forces[j][c] = f;
             // The spring's own force: what the contact would store; none while it is free.
-            let engaged = modes.map_or(pen[j][i] > 0.0, |md| md.contact[j][i] != Contact::Free);
-            let spring = if engaged { m.contact_stiffness(i) * pen[j][i] } else { 0.0 };
-            impact_loss += (f - spring) * pen_rate[j][i];
+            let engaged = match law {
+                Law::Literal => pen[j][c] > 0.0,
+                Law::Modal(md) => md.contact[j][c] != Contact::Free,
+            };
+            let spring = if engaged { m.kc[c] * pen[j][c] } else { 0.0 };
+            impact_loss += (f - spring) * pen_rate[j][c];
         }
     }
     let mut tractions = [0.0; LAYERS];
     let mut friction_loss = 0.0;
     for c in 0..LAYERS {
         dy[x_layer(c)] = y[xd_layer(c)];
-        dy[xd_layer(c)] = layer_acc[c].at(&qdd);
-        tractions[c] = traction[c].at(&qdd);
+        dy[xd_layer(c)] = layers.acc[c].at(xdd, ydd, alphadd);
+        tractions[c] = layers.traction[c].at(xdd, ydd, alphadd);
         friction_loss -= tractions[c] * slip[c];
     }
     dy[W_DRIVE] = load.m * phid;
     dy[D_BEARING] = m_o * rel;
-    let taut = |i: usize| modes.map_or(m.s0 + rk.f[i] > 0.0, |md| md.rope_taut[i]);
+    let taut = |i: usize| match law {
+        Law::Literal => m.s0 + rk.f[i] > 0.0,
+        Law::Modal(md) => md.rope_taut[i],
+    };
     dy[D_ROPE] = (0..2).filter(|&i| taut(i)).map(|i| (s[i] - p.k * (m.s0 + rk.f[i])) * rk.fd[i]).sum();
     dy[D_IMPACT] = impact_loss;
     dy[D_FRICTION] = friction_loss;
 
-    if let Some(md) = modes {
-        let motion = Motion { pen: &pen, pen_rate: &pen_rate, slip: &slip, rk: &rk, rel };
-        let loads = FeedLoads { forces: &forces, normal: &normal, qdd: &qdd, tractions: &tractions, s: &s };
-        switching_functions(m, md, &motion, &loads, g);
+    if let Law::Modal(md) = law {
+        if motion.switching(m, md, g) {
+            let normal_at = normal.map(|n| n.at(xdd, ydd, alphadd));
+            switching_by_force(m, md, &motion, &forces, &normal_at, &tractions, &s, g);
+        }
     }
-    Forces { qdd, s, m_o, sieve_normal: forces.iter().map(|c| c[0]).sum() }
+    Forces { qdd, s, bearing_moment: m_o, sieve_normal: forces.iter().map(|c| c[0]).sum() }
+}
+
+/// Fills the switching functions of the stuck contacts, sticking interfaces and held ropes:
+/// their constraint forces stay within the laws' bounds.
+#[allow(clippy::too_many_arguments)]
+fn switching_by_force(
+    m: &Model,
+    md: &Modes,
+    motion: &Motion,
+    forces: &[[f64; LAYERS]; COLUMNS],
+    normal: &[f64; LAYERS],
+    tractions: &[f64; LAYERS],
+    s: &[f64; 2],
+    g: &mut [f64; NG],
+) {
+    let p = &m.p;
+    for j in 0..COLUMNS {
+        for c in 0..LAYERS {
+            if md.contact[j][c] == Contact::Stuck {
+                let spring = m.kc[c] * motion.pen[j][c];
+                (g[g_contact(j, c, 0)], g[g_contact(j, c, 1)]) =
+                    Contact::switching_by_force(forces[j][c], spring, p.r, m.eps_f);
+            }
+        }
+    }
+    for c in 0..LAYERS {
+        if md.friction[c] == Friction::Stick {
+            (g[g_friction(c, 0)], g[g_friction(c, 1)]) =
+                Friction::switching_by_force(tractions[c], normal[c], p.mu, m.eps_f);
+        }
+    }
+    for i in 0..2 {
+        if md.rope[i] == Rope::Held {
+            let loading = p.k * (m.s0 + motion.ropes.f[i]);
+            (g[g_rope(i, 0)], g[g_rope(i, 1)]) = Rope::switching_by_force(s[i], loading, p.psi, m.eps_rope);
+        }
+    }
 }
 
 /// Solves `A·qdd = b + Σ S_i·n_i` with `n_i·qdd = l_i·delta_i'²` (the elongation's
@@ -308,57 +336,4 @@ fn solve_with_held_ropes(
         }
     }
     z.fixed_rows::<4>(0).into_owned()
-}
-
-/// Fills the switching functions of the modes held (INTEGRATOR.md, "Events"), each with its
-/// small hysteresis so that a just-switched mode does not switch back at once.
-fn switching_functions(m: &Model, md: &Modes, motion: &Motion<'_>, loads: &FeedLoads<'_>, g: &mut [f64; NG]) {
-    let Motion { pen, pen_rate, slip, rk, rel } = *motion;
-    let FeedLoads { forces, normal, qdd, tractions, s } = *loads;
-    let (ev, ef) = (m.eps_v, m.eps_f);
-    let never = f64::MAX;
-    let r2 = m.p.r * m.p.r;
-    for j in 0..COLUMNS {
-        for c in 0..LAYERS {
-            let (d, dd) = (pen[j][c], pen_rate[j][c]);
-            let spring = m.contact_stiffness(c) * d;
-            let (ga, gb) = match md.contact[j][c] {
-                Contact::Free => (EPS_GAP - d, never),
-                Contact::Compressing if m.elastic_contacts() => (d + EPS_GAP, never),
-                Contact::Compressing => (dd + ev, never),
-                Contact::Restoring => (ev - dd, d + EPS_GAP),
-                Contact::Stuck => (forces[j][c] - r2 * spring + ef, spring - forces[j][c] + ef),
-            };
-            g[g_contact(j, c, 0)] = ga;
-            g[g_contact(j, c, 1)] = gb;
-        }
-    }
-    for c in 0..LAYERS {
-        let (ga, gb) = match md.friction[c] {
-            Friction::Stick => {
-                let bound = m.p.mu * normal[c].at(qdd);
-                (bound - tractions[c] + ef, bound + tractions[c] + ef)
-            }
-            Friction::SlipPositive => (slip[c] + ev, never),
-            Friction::SlipNegative => (ev - slip[c], never),
-        };
-        g[g_friction(c, 0)] = ga;
-        g[g_friction(c, 1)] = gb;
-    }
-    for i in 0..2 {
-        let loading = m.p.k * (m.s0 + rk.f[i]);
-        let (ga, gb) = match md.rope[i] {
-            Rope::Loading => (rk.fd[i] + ev, never),
-            Rope::Unloading => (ev - rk.fd[i], never),
-            Rope::Held => (s[i] - (1.0 - 0.5 * m.p.psi) * loading + m.eps_rope, loading - s[i] + m.eps_rope),
-        };
-        g[g_rope(i, 0)] = ga;
-        g[g_rope(i, 1)] = gb;
-        let stretch = m.s0 + rk.f[i];
-        g[g_rope(i, 2)] = if md.rope_taut[i] { stretch + EPS_GAP } else { EPS_GAP - stretch };
-    }
-    g[G_BEARING] = match md.bearing {
-        0 => ev - rel.abs(),
-        s => f64::from(s) * rel + ev,
-    };
 }

@@ -4,9 +4,10 @@
 use nalgebra::{Matrix2, Vector2, Vector4};
 
 use crate::body::mass_matrix;
+use crate::laws::bearing;
 use crate::model::Model;
 use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
-use crate::rhs::{evaluate, Forces, Law};
+use crate::rhs::{evaluate, Forces, Law, Motion};
 use crate::ropes;
 use crate::state::*;
 
@@ -16,6 +17,7 @@ use crate::state::*;
 /// that the hystereses of the modes it may switch to next start from zero.
 pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG]) -> bool {
     let hit = |k: usize| g[k] <= 0.0;
+    let elastic = m.elastic_contacts();
     let mut changed = false;
     for j in 0..COLUMNS {
         for c in 0..LAYERS {
@@ -23,21 +25,9 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
             if !(a || b) {
                 continue;
             }
-            let mode = &mut modes.contact[j][c];
-            let was = *mode;
-            *mode = match (*mode, a) {
-                (Contact::Free, _) => Contact::Compressing,
-                (Contact::Compressing, _) if m.elastic_contacts() => Contact::Free,
-                (Contact::Compressing, _) => Contact::Stuck,
-                // Penetration rate back at zero with the gap still closed: the law's force jumps
-                // between R²·kc·d and kc·d there, so the contact first holds (Filippov).
-                (Contact::Restoring, true) if m.elastic_contacts() => Contact::Compressing,
-                (Contact::Restoring, true) => Contact::Stuck,
-                (Contact::Restoring, false) => Contact::Free,
-                (Contact::Stuck, true) => Contact::Restoring,
-                (Contact::Stuck, false) => Contact::Compressing,
-            };
-            if *mode == Contact::Stuck && was != Contact::Stuck {
+            let was = modes.contact[j][c];
+            modes.contact[j][c] = was.next(a, elastic);
+            if modes.contact[j][c] == Contact::Stuck && was != Contact::Stuck {
                 hold_contact(m, y, modes, j, c);
             }
             changed = true;
@@ -48,13 +38,8 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
         if !(a || b) {
             continue;
         }
-        let mode = &mut modes.friction[c];
-        *mode = match (*mode, a) {
-            (Friction::Stick, true) => Friction::SlipNegative,
-            (Friction::Stick, false) => Friction::SlipPositive,
-            _ => Friction::Stick,
-        };
-        if *mode == Friction::Stick {
+        modes.friction[c] = modes.friction[c].next(a);
+        if modes.friction[c] == Friction::Stick {
             hold_friction(m, y, modes, c);
         }
         changed = true;
@@ -64,13 +49,7 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
         let (a, b) = (hit(g_rope(i, 0)), hit(g_rope(i, 1)));
         if a || b {
             let can_hold = m.p.psi > 0.0 && modes.rope_taut[i];
-            modes.rope[i] = match (modes.rope[i], a) {
-                (Rope::Held, true) => Rope::Unloading,
-                (Rope::Held, false) => Rope::Loading,
-                (_, _) if can_hold => Rope::Held,
-                (Rope::Loading, _) => Rope::Unloading,
-                (Rope::Unloading, _) => Rope::Loading,
-            };
+            modes.rope[i] = modes.rope[i].next(a, can_hold);
             newly_held |= modes.rope[i] == Rope::Held;
             changed = true;
         }
@@ -83,8 +62,7 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
         hold_ropes(m, y, modes);
     }
     if hit(G_BEARING) {
-        let rel = y[PHI + RATE] - y[ALPHA + RATE];
-        modes.bearing = if modes.bearing != 0 { 0 } else { rel.signum() as i8 };
+        modes.bearing = bearing::next(modes.bearing, y[PHI + RATE] - y[ALPHA + RATE]);
         changed = true;
     }
     changed
@@ -165,42 +143,20 @@ fn hold_friction(m: &Model, y: &mut State, modes: &Modes, c: usize) {
 /// next [`resolve`] checks their forces.
 pub fn modes_from_rates(m: &Model, y: &State, modes: &mut Modes) {
     let ev = m.eps_v;
+    let motion = Motion::of(m, y);
     for j in 0..COLUMNS {
         for c in 0..LAYERS {
-            let (below, below_rate) = if c == 0 {
-                (y[Y] + m.lever[j] * y[ALPHA], y[Y + RATE] + m.lever[j] * y[ALPHA + RATE])
-            } else {
-                (y[y_elem(c - 1, j)], y[yd_elem(c - 1, j)])
-            };
-            let (d, dd) = (below - y[y_elem(c, j)], below_rate - y[yd_elem(c, j)]);
-            let mode = &mut modes.contact[j][c];
-            if d <= 0.0 {
-                *mode = Contact::Free;
-            } else if dd > ev || (*mode == Contact::Free && dd >= 0.0) {
-                *mode = Contact::Compressing;
-            } else if dd < -ev {
-                *mode = Contact::Restoring;
-            }
+            modes.contact[j][c] = modes.contact[j][c].from_rates(motion.pen[j][c], motion.pen_rate[j][c], ev);
         }
     }
     for c in 0..LAYERS {
-        let below = if c == 0 { y[X + RATE] - m.p.w * y[ALPHA + RATE] } else { y[xd_layer(c - 1)] };
-        let slip = y[xd_layer(c)] - below;
-        if slip.abs() > ev {
-            modes.friction[c] = if slip > 0.0 { Friction::SlipPositive } else { Friction::SlipNegative };
-        }
+        modes.friction[c] = modes.friction[c].from_rates(motion.slip[c], ev);
     }
-    let rk = ropes::kinematics(m, [y[X], y[Y], y[ALPHA]], [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]]);
     for i in 0..2 {
-        modes.rope_taut[i] = m.s0 + rk.f[i] > 0.0;
-        if rk.fd[i].abs() > ev {
-            modes.rope[i] = if rk.fd[i] > 0.0 { Rope::Loading } else { Rope::Unloading };
-        }
+        modes.rope_taut[i] = m.s0 + motion.ropes.f[i] > 0.0;
+        modes.rope[i] = modes.rope[i].from_rates(motion.ropes.fd[i], ev);
     }
-    let rel = y[PHI + RATE] - y[ALPHA + RATE];
-    if rel.abs() > ev {
-        modes.bearing = rel.signum() as i8;
-    }
+    modes.bearing = bearing::from_rates(modes.bearing, motion.rel, ev);
 }
 
 /// The modes could not be made consistent: they keep switching at one instant.

@@ -61,7 +61,7 @@ fn sgn(v: f64) -> f64 {
 struct PaperForces {
     s_x: [f64; 2],
     s_y: [f64; 2],
-    m_o: f64,
+    bearing_moment: f64,
     f0: [f64; 4],
     t0: [f64; 4],
 }
@@ -92,7 +92,7 @@ fn paper_forces(p: &Params, y: &State) -> PaperForces {
         f0[j] = if d > 0.0 { p.k0 * d * (1.0 - (1.0 - p.r * p.r) / 2.0 * (1.0 - sgn(dd))) } else { 0.0 };
         t0[j] = -p.mu * f0[j] * sgn(y[xd_layer(0)] - sieve_rate);
     }
-    PaperForces { s_x, s_y, m_o, f0, t0 }
+    PaperForces { s_x, s_y, bearing_moment: m_o, f0, t0 }
 }
 
 /// A state with every quantity in a range the machine visits, contacts open and closed,
@@ -155,7 +155,7 @@ fn accelerations_satisfy_the_papers_equations() {
             vec![
                 -p.j_co * qdd[2],
                 p_x * p.h_o,
-                f.m_o,
+                f.bearing_moment,
                 p.h * (f.s_x[0] + f.s_x[1]),
                 p.a * (f.s_y[0] - f.s_y[1]),
                 p.w * sum_t0,
@@ -170,7 +170,7 @@ fn accelerations_satisfy_the_papers_equations() {
                 p.m_n * p.g * sb,
             ],
             vec![-p.m_n * qdd[1], -p.m_n * qdd[3] * p.e * cp, p.m_n * phid2 * p.e * sp, -p_y, -p.m_n * p.g * cb],
-            vec![-p.j_cn * qdd[3], load.m, -f.m_o, p_x * p.e * sp, p_y * p.e * cp],
+            vec![-p.j_cn * qdd[3], load.m, -f.bearing_moment, p_x * p.e * sp, p_y * p.e * cp],
         ];
         for (k, terms) in equations.iter().enumerate() {
             let scale = terms.iter().fold(0.0f64, |s, t| s.max(t.abs()));

@@ -19,8 +19,9 @@ fn slip(p: &Params, y: &State) -> (f64, f64) {
 
 /// Just below the angle of friction (`beta = atan(mu) − 0.01 rad`, 20.8°) the feed at rest
 /// stays: over 0.5 s its top layer moves less than 1e-12 m. The literal `sgn` law (for
-/// contrast, RK4 at 1e-5 and 2e-5 s) cannot stick: the feed creeps down the slope, by an
-/// amount that grows with the step (MODEL.md).
+/// contrast, RK4 at 5e-6, 1e-5 and 2e-5 s) cannot stick: the feed creeps down the slope at
+/// every step, by 0.08–0.5 mm. How much is not monotonic in the step: the chatter's branch at
+/// a rate of exactly zero is decided by the last bits of the rates.
 #[test]
 fn feed_below_the_angle_of_friction_stays() {
     let p = Params { feed_ratio: 0.2, beta: 0.4f64.atan() - 0.01, ..Params::throw_3_2() };
@@ -34,10 +35,10 @@ fn feed_below_the_angle_of_friction_stays() {
     };
     let stick = creep(Settings::default());
     let literal = |h| creep(Settings { friction: FrictionLaw::Literal, ..Settings::rk4(h) });
-    let (fine, coarse) = (literal(1e-5), literal(2e-5));
-    println!("top layer in 0.5 s: sticking {stick:e} m; literal law {fine:e} m at 1e-5 s, {coarse:e} m at 2e-5 s");
+    let creeps = [5e-6, 1e-5, 2e-5].map(literal);
+    println!("top layer in 0.5 s: sticking {stick:e} m; literal law {creeps:?} m at 5e-6, 1e-5, 2e-5 s");
     assert!(stick.abs() < 1e-12, "the sticking feed moved {stick} m");
-    assert!(fine > 1e-5 && coarse > 1.5 * fine, "the literal law should creep: {fine} m, {coarse} m");
+    assert!(creeps.iter().all(|&c| c > 5e-5), "the literal law should creep down the slope: {creeps:?} m");
 }
 
 /// A feed sliding on the resting sieve (the whole stack on layer 1, the interface to the sieve

@@ -1,0 +1,164 @@
+//! The impact law of a normal contact (eq. 12–16, after Michalczyk 2008), its modes, their
+//! switching functions and their transitions.
+
+/// Mode of one normal contact: under layer 1 (level 0) or between layers (levels 1..3).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+pub enum Contact {
+    /// Gap open, no force.
+    Free = 0,
+    /// `F = kc·d`, penetration growing.
+    Compressing = 1,
+    /// `F = R²·kc·d`, penetration shrinking.
+    Restoring = 2,
+    /// Penetration held, force is the constraint's.
+    Stuck = 3,
+}
+
+/// Penetration of a contact beyond which a closing gap counts as touching, m.
+pub const EPS_GAP: f64 = 1e-13;
+
+/// The literal law: `F = kc·d·(1 − (1−R²)/2·(1 − branch))` for a penetration `d > 0`, else 0.
+/// `branch` is `sgn` of the penetration rate: +1 compressing, −1 restoring.
+pub fn impact_force(d: f64, kc: f64, r: f64, branch: f64) -> f64 {
+    if d > 0.0 {
+        impact_branch(d, kc, r, branch)
+    } else {
+        0.0
+    }
+}
+
+/// The law's force on one branch, extended smoothly to `d ≤ 0`: what a mode that holds the
+/// contact closed applies (the mode ends where the gap opens).
+pub fn impact_branch(d: f64, kc: f64, r: f64, branch: f64) -> f64 {
+    kc * d * (1.0 - 0.5 * (1.0 - r * r) * (1.0 - branch))
+}
+
+impl Contact {
+    /// The force of the mode at penetration `d`; a stuck contact's is the constraint's, found
+    /// with the accelerations (`None`).
+    pub fn force(self, d: f64, kc: f64, r: f64) -> Option<f64> {
+        match self {
+            Contact::Free => Some(0.0),
+            Contact::Compressing => Some(impact_branch(d, kc, r, 1.0)),
+            Contact::Restoring => Some(impact_branch(d, kc, r, -1.0)),
+            Contact::Stuck => None,
+        }
+    }
+
+    /// The mode's two switching functions from the penetration `d` and its rate `dd` alone
+    /// (positive while the mode holds); `None` for the stuck mode, bounded by its force.
+    pub fn switching_by_motion(self, d: f64, dd: f64, elastic: bool, eps_v: f64) -> Option<(f64, f64)> {
+        let never = f64::MAX;
+        match self {
+            Contact::Free => Some((EPS_GAP - d, never)),
+            Contact::Compressing if elastic => Some((d + EPS_GAP, never)),
+            Contact::Compressing => Some((dd + eps_v, never)),
+            Contact::Restoring => Some((eps_v - dd, d + EPS_GAP)),
+            Contact::Stuck => None,
+        }
+    }
+
+    /// A stuck contact's switching functions: its force `f` stays between the restoring
+    /// branch `R²·kc·d` and the compressing branch `kc·d` (`spring`).
+    pub fn switching_by_force(f: f64, spring: f64, r: f64, eps_f: f64) -> (f64, f64) {
+        (f - r * r * spring + eps_f, spring - f + eps_f)
+    }
+
+    /// The mode after switching function 0 (`first`) or 1 reached zero.
+    pub fn next(self, first: bool, elastic: bool) -> Contact {
+        match (self, first) {
+            (Contact::Free, _) => Contact::Compressing,
+            (Contact::Compressing, _) if elastic => Contact::Free,
+            (Contact::Compressing, _) => Contact::Stuck,
+            // Penetration rate back at zero with the gap still closed: the law's force jumps
+            // between R²·kc·d and kc·d there, so the contact first holds (Filippov).
+            (Contact::Restoring, true) if elastic => Contact::Compressing,
+            (Contact::Restoring, true) => Contact::Stuck,
+            (Contact::Restoring, false) => Contact::Free,
+            (Contact::Stuck, true) => Contact::Restoring,
+            (Contact::Stuck, false) => Contact::Compressing,
+        }
+    }
+
+    /// The mode a state's rates imply, where they rule the present one out: a closed contact
+    /// with a penetration rate compresses or restores; a held rate stays held.
+    pub fn from_rates(self, d: f64, dd: f64, eps_v: f64) -> Contact {
+        if d <= 0.0 {
+            Contact::Free
+        } else if dd > eps_v || (self == Contact::Free && dd >= 0.0) {
+            Contact::Compressing
+        } else if dd < -eps_v {
+            Contact::Restoring
+        } else {
+            self
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const KC: f64 = 1e7;
+
+    #[test]
+    fn restoring_branch_is_r_squared_of_compressing() {
+        let d = 1e-5;
+        assert_eq!(impact_force(d, KC, 0.0, 1.0), KC * d);
+        assert_eq!(impact_force(d, KC, 0.0, -1.0), 0.0);
+        for r in [0.3, 0.5, 0.8] {
+            let ratio = impact_force(d, KC, r, -1.0) / impact_force(d, KC, r, 1.0);
+            assert!((ratio - r * r).abs() < 1e-14, "R = {r}: ratio {ratio}");
+        }
+        // R = 1: a plain spring both ways; an open gap carries nothing.
+        assert_eq!(impact_force(d, KC, 1.0, -1.0), KC * d);
+        assert_eq!(impact_force(-d, KC, 0.5, 1.0), 0.0);
+    }
+
+    #[test]
+    fn energy_lost_in_one_impact_is_one_minus_r_squared() {
+        // Compression stores ½·kc·d²; restitution on the R² branch gives back R² of it, the
+        // kinetic energy ratio of the law's coefficient of restitution R.
+        let (d_max, n) = (2e-5, 10_000);
+        let work = |branch: f64, r: f64| {
+            (0..n)
+                .map(|i| impact_branch((i as f64 + 0.5) * d_max / n as f64, KC, r, branch) * d_max / n as f64)
+                .sum::<f64>()
+        };
+        for r in [0.0, 0.4, 0.9] {
+            let returned = work(-1.0, r) / work(1.0, r);
+            assert!((returned - r * r).abs() < 1e-9, "R = {r}: {returned}");
+        }
+    }
+
+    #[test]
+    fn switching_functions_end_each_mode_where_the_law_changes_branch() {
+        let eps = 1e-10;
+        // A free gap closes at d = 0; a compressing plastic contact ends when its rate does.
+        assert!(Contact::Free.switching_by_motion(-1e-6, 0.0, false, eps).unwrap().0 > 0.0);
+        assert!(Contact::Free.switching_by_motion(1e-6, 0.0, false, eps).unwrap().0 < 0.0);
+        assert!(Contact::Compressing.switching_by_motion(1e-6, -1e-3, false, eps).unwrap().0 < 0.0);
+        let (a, b) = Contact::Restoring.switching_by_motion(-1e-6, -1e-3, false, eps).unwrap();
+        assert!(a > 0.0 && b < 0.0, "restoring ends where the gap opens");
+        assert_eq!(Contact::Stuck.switching_by_motion(1e-6, 0.0, false, eps), None);
+        // A stuck contact holds while its force is between the branches.
+        let spring = KC * 1e-5;
+        let (lo, hi) = Contact::switching_by_force(0.5 * spring, spring, 0.5, 0.0);
+        assert!(lo > 0.0 && hi > 0.0);
+        assert!(Contact::switching_by_force(1.1 * spring, spring, 0.5, 0.0).1 < 0.0);
+        assert!(Contact::switching_by_force(0.2 * spring, spring, 0.5, 0.0).0 < 0.0);
+    }
+
+    #[test]
+    fn transitions_follow_the_impact_cycle() {
+        let cycle: Vec<_> =
+            [(Contact::Free, true), (Contact::Compressing, true), (Contact::Stuck, true), (Contact::Restoring, false)]
+                .iter()
+                .map(|&(m, first)| m.next(first, false))
+                .collect();
+        assert_eq!(cycle, [Contact::Compressing, Contact::Stuck, Contact::Restoring, Contact::Free]);
+        assert_eq!(Contact::Stuck.next(false, false), Contact::Compressing);
+        assert_eq!(Contact::Compressing.next(true, true), Contact::Free);
+    }
+}

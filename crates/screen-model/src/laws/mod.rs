@@ -1,0 +1,29 @@
+//! The non-smooth laws of the paper, one module each: the literal law (its `sgn` taken from
+//! the sign of a rate), the force of each mode the integrator holds fixed within a step, the
+//! mode's switching functions (positive while it holds) and the transitions between modes.
+//!
+//! - [`contact`]: the impact law of eq. 12–16;
+//! - [`friction`]: Coulomb friction, eq. 17;
+//! - [`rope`]: the rope hysteresis, eq. 6;
+//! - [`bearing`]: the bearing's resistance, eq. 2g.
+
+pub mod bearing;
+pub mod contact;
+pub mod friction;
+pub mod rope;
+
+pub use bearing::bearing_moment;
+pub use contact::{impact_branch, impact_force, Contact};
+pub use friction::{friction_force, Friction};
+pub use rope::{rope_branch, rope_tension, Rope};
+
+/// `sgn` with `sgn(0) = 0`, as the paper defines it.
+pub fn sgn(v: f64) -> f64 {
+    if v > 0.0 {
+        1.0
+    } else if v < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
