@@ -9,7 +9,7 @@ use crate::model::Model;
 use crate::modes::{Modes, NG};
 use crate::outputs::Outputs;
 use crate::rest::rest_state;
-use crate::rhs::{evaluate, Law};
+use crate::rhs::{evaluate, Law, Motion};
 use crate::simulator::{ModelError, StepError};
 use crate::state::*;
 use crate::switching::resolve;
@@ -71,6 +71,14 @@ impl Hybrid<NC, NG> for Coupled<'_> {
         y[..N].copy_from_slice(&screen);
         self.eval(t, y, modes, dy, g);
         Ok(())
+    }
+
+    fn switching_of_state(&self, _: f64, y: &[f64; NC], modes: &Modes, g: &mut [f64; NG]) {
+        Motion::of(self.model, &Self::split(y).0).switching(self.model, modes, g);
+    }
+
+    fn bounded_by_force(&self, modes: &Modes, mask: &mut [bool; NG]) {
+        modes.mark_bounded_by_force(mask);
     }
 
     fn error_scale(&self) -> &[f64; NC] {

@@ -57,6 +57,15 @@ impl Column {
     /// of a contact that is not; `g_normal` is gravity's normal component.
     pub fn solve(&mut self, held: &[bool; LAYERS], free: &[f64; LAYERS], stack: &Stack, g_normal: f64) {
         self.on_sieve = 0;
+        if *held == [true; LAYERS] {
+            // The column at rest on the sieve, the common case: one block carrying its weight.
+            for c in 0..LAYERS {
+                self.slope[c] = stack.mass[LAYERS - 1 - c];
+                self.offset[c] = self.slope[c] * g_normal;
+            }
+            self.on_sieve = LAYERS;
+            return;
+        }
         let mut above = 0.0;
         for (lo, hi) in blocks(held) {
             if lo == 0 && held[0] {

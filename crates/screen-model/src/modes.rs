@@ -34,6 +34,25 @@ impl Modes {
         }
     }
 
+    /// Marks the switching functions of the modes that forces bound (stuck contacts, sticking
+    /// interfaces, held ropes); the others depend on the motion alone.
+    pub fn mark_bounded_by_force(&self, mask: &mut [bool; NG]) {
+        for j in 0..COLUMNS {
+            for c in 0..LAYERS {
+                let stuck = self.contact[j][c] == Contact::Stuck;
+                (mask[g_contact(j, c, 0)], mask[g_contact(j, c, 1)]) = (stuck, stuck);
+            }
+        }
+        for c in 0..LAYERS {
+            let stick = self.friction[c] == Friction::Stick;
+            (mask[g_friction(c, 0)], mask[g_friction(c, 1)]) = (stick, stick);
+        }
+        for i in 0..2 {
+            let held = self.rope[i] == Rope::Held;
+            (mask[g_rope(i, 0)], mask[g_rope(i, 1)]) = (held, held);
+        }
+    }
+
     /// Number of bytes of [`Modes::to_bytes`].
     pub const BYTES: usize = COLUMNS * LAYERS + LAYERS + 2 + 2 + 1;
 

@@ -54,6 +54,8 @@ pub struct Steady {
     pub events_per_second: f64,
     /// Right-hand sides per simulated second spent locating events.
     pub locating_per_second: f64,
+    /// Points of the dense output probed per simulated second to locate events.
+    pub probes_per_second: f64,
     /// Steps per simulated second (accepted, and rejected).
     pub steps_per_second: f64,
     pub rejected_per_second: f64,
@@ -91,6 +93,7 @@ pub fn steady(
         rhs_per_second: (work.rhs_evals - work_before.rhs_evals) as f64 / window,
         events_per_second: (work.events - work_before.events) as f64 / window,
         locating_per_second: (work.locating - work_before.locating) as f64 / window,
+        probes_per_second: (work.probes - work_before.probes) as f64 / window,
         steps_per_second: (work.steps - work_before.steps) as f64 / window,
         rejected_per_second: (work.rejected - work_before.rejected) as f64 / window,
     })

@@ -3,7 +3,7 @@
 //!
 //! Layout (little endian): magic `SSCR`, version u32, payload, FNV-1a 64 hash of all before
 //! it. Payload: parameters (24 f64), settings (method u8, friction u8, 3 f64), time, state
-//! (53 f64), modes, inputs (6 f64), proposed step, work counters (5 u64).
+//! (53 f64), modes, inputs (6 f64), proposed step, work counters (6 u64).
 
 use std::fmt;
 
@@ -16,9 +16,9 @@ use crate::simulator::{Checkpoint, Simulator};
 use crate::state::{Inputs, N};
 
 const MAGIC: &[u8; 4] = b"SSCR";
-const VERSION: u32 = 1;
+const VERSION: u32 = 2;
 /// Length of a snapshot in bytes.
-pub const SNAPSHOT_LEN: usize = 4 + 4 + 24 * 8 + 2 + 3 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 5 * 8 + 8;
+pub const SNAPSHOT_LEN: usize = 4 + 4 + 24 * 8 + 2 + 3 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + 8;
 
 /// Why bytes are not a snapshot of this model.
 #[derive(Clone, Debug, PartialEq)]
@@ -93,7 +93,7 @@ impl Simulator {
         let c = self.checkpoint();
         [i.m, i.q_x, i.q_y, i.m_rate, i.q_x_rate, i.q_y_rate, c.h].iter().for_each(|&v| put(v));
         let st = c.stats;
-        for c in [st.rhs_evals, st.steps, st.rejected, st.events, st.locating] {
+        for c in [st.rhs_evals, st.steps, st.rejected, st.events, st.locating, st.probes] {
             out.extend_from_slice(&c.to_le_bytes());
         }
         let hash = fnv1a(out);
@@ -131,7 +131,14 @@ impl Simulator {
         let inputs =
             Inputs { m: r.f64(), q_x: r.f64(), q_y: r.f64(), m_rate: r.f64(), q_x_rate: r.f64(), q_y_rate: r.f64() };
         let h = r.f64();
-        let stats = Stats { rhs_evals: r.u64(), steps: r.u64(), rejected: r.u64(), events: r.u64(), locating: r.u64() };
+        let stats = Stats {
+            rhs_evals: r.u64(),
+            steps: r.u64(),
+            rejected: r.u64(),
+            events: r.u64(),
+            locating: r.u64(),
+            probes: r.u64(),
+        };
         settings.validate().map_err(|e| SnapshotError::Invalid(e.to_string()))?;
         let model = Model::new(params).map_err(|e| SnapshotError::Invalid(e.to_string()))?;
         if !(t.is_finite() && h > 0.0 && y.iter().all(|v| v.is_finite())) {

@@ -4,7 +4,7 @@
 use crate::integrate::{Failure, Hybrid};
 use crate::model::Model;
 use crate::modes::{Modes, NG};
-use crate::rhs::{evaluate, Law};
+use crate::rhs::{evaluate, Law, Motion};
 use crate::state::*;
 use crate::switching::resolve;
 
@@ -89,6 +89,21 @@ impl<E: Excitation> Hybrid<N, NG> for ScreenSystem<'_, E> {
         }
         let load = self.excitation.load(t, y);
         resolve(self.model, t, y, modes, &load, dy, g).map(|_| ()).map_err(|e| Failure::Inconsistent { t: e.t })
+    }
+
+    fn switching_of_state(&self, _: f64, y: &State, modes: &Modes, g: &mut [f64; NG]) {
+        if self.literal {
+            g.fill(f64::MAX);
+        } else {
+            Motion::of(self.model, y).switching(self.model, modes, g);
+        }
+    }
+
+    fn bounded_by_force(&self, modes: &Modes, mask: &mut [bool; NG]) {
+        mask.fill(false);
+        if !self.literal {
+            modes.mark_bounded_by_force(mask);
+        }
     }
 
     fn error_scale(&self) -> &State {

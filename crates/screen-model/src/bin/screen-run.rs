@@ -93,8 +93,14 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
                 s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
             );
             println!(
-                "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} events, {:.0} steps, {:.0} rejected",
-                s.rhs_per_second, s.locating_per_second, s.events_per_second, s.steps_per_second, s.rejected_per_second
+                "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} probes, {:.0} events, \
+                 {:.0} steps, {:.0} rejected",
+                s.rhs_per_second,
+                s.locating_per_second,
+                s.probes_per_second,
+                s.events_per_second,
+                s.steps_per_second,
+                s.rejected_per_second
             );
             println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
         }

@@ -49,6 +49,8 @@ pub struct Dopri5<const N: usize, const G: usize> {
     probe: [f64; N],
     probe_dy: [f64; N],
     probe_g: [f64; G],
+    /// The switching functions that forces bound under the step's modes.
+    by_force: [bool; G],
 }
 
 impl<const N: usize, const G: usize> Dopri5<N, G> {
@@ -66,6 +68,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
             probe: [0.0; N],
             probe_dy: [0.0; N],
             probe_g: [0.0; G],
+            by_force: [false; G],
         }
     }
 
@@ -134,26 +137,31 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         // The step's start, kept for the continuous extension.
         self.dense[0] = *y;
         for s in 1..7 {
-            for i in 0..N {
-                let mut acc = 0.0;
-                for (r, a) in A[s][..s].iter().enumerate() {
-                    acc += a * self.k[r][i];
-                }
-                self.stage[i] = y[i] + h * acc;
+            // Σ a_sr·k_r summed over r for all components at once (the loop over components
+            // innermost, so that it vectorizes), then y + h·Σ.
+            let (done, later) = self.k.split_at_mut(s);
+            self.stage = [0.0; N];
+            for (a, k) in A[s][..s].iter().zip(done.iter()) {
+                axpy(&mut self.stage, *a, k);
+            }
+            for (st, y0) in self.stage.iter_mut().zip(y) {
+                *st = y0 + h * *st;
             }
             if s == 6 {
                 self.y_new = self.stage;
             }
-            let (_, later) = self.k.split_at_mut(s);
             sys.eval(t + C[s] * h, &self.stage, modes, &mut later[0], &mut self.g[s]);
         }
         self.stats.rhs_evals += 6;
+        let mut e = [0.0; N];
+        for (w, k) in E.iter().zip(&self.k) {
+            axpy(&mut e, *w, k);
+        }
         let scale = sys.error_scale();
         let mut err: f64 = 0.0;
         for i in 0..N {
             if scale[i] > 0.0 {
-                let e: f64 = (0..7).map(|s| E[s] * self.k[s][i]).sum::<f64>() * h;
-                err = err.max(e.abs() / (self.tolerance * scale[i]));
+                err = err.max((e[i] * h).abs() / (self.tolerance * scale[i]));
             }
         }
         err
@@ -162,8 +170,15 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
     /// Finds the earliest instant in the accepted step `[t, t + h]` where a switching function
     /// is not positive; leaves the state there in `probe`. `None`: the stages' signs were a
     /// false alarm and the dense output crosses nowhere.
+    ///
+    /// Where the stages flag only functions of the state alone (gaps, rates), the probes
+    /// evaluate those on the dense output without the right-hand side; the functions bounded
+    /// by forces, positive at every stage, keep their values of the step's start.
     fn locate<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, modes: &S::Modes, first: usize) -> Option<f64> {
         self.prepare_dense(h);
+        sys.bounded_by_force(modes, &mut self.by_force);
+        let forced =
+            CHECKED[first..].iter().any(|&s| self.g[s].iter().zip(&self.by_force).any(|(&g, &f)| f && g <= 0.0));
         let mut ta = 0.0;
         let mut ga = self.g[0];
         // The stage values are approximations: confirm a crossing on the dense output.
@@ -174,7 +189,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
                 self.probe = self.y_new;
                 self.probe_g = self.g[6];
             } else {
-                self.probe_at(sys, t, h, C[s], modes);
+                self.probe_at(sys, t, h, C[s], modes, forced);
             }
             if first_hit(&self.probe_g) {
                 tb = Some(C[s]);
@@ -200,7 +215,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
             }
             let width = tb - ta;
             tm = tm.clamp(ta + 1e-6 * width, tb - 1e-6 * width);
-            self.probe_at(sys, t, h, tm, modes);
+            self.probe_at(sys, t, h, tm, modes, forced);
             if first_hit(&self.probe_g) {
                 tb = tm;
                 gb = self.probe_g;
@@ -222,25 +237,43 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
 
     /// Coefficients of the continuous extension over the accepted step.
     fn prepare_dense(&mut self, h: f64) {
+        let mut d = [0.0; N];
+        for (w, k) in D.iter().zip(&self.k) {
+            axpy(&mut d, *w, k);
+        }
         for i in 0..N {
             let dy = self.y_new[i] - self.dense[0][i];
             let bspl = h * self.k[0][i] - dy;
             self.dense[1][i] = dy;
             self.dense[2][i] = bspl;
             self.dense[3][i] = dy - h * self.k[6][i] - bspl;
-            self.dense[4][i] = h * (0..7).map(|s| D[s] * self.k[s][i]).sum::<f64>();
+            self.dense[4][i] = h * d[i];
         }
     }
 
-    /// The state at `t + theta·h` on the dense output, evaluated: `probe`, `probe_g`.
-    fn probe_at<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, theta: f64, modes: &S::Modes) {
+    /// The state at `t + theta·h` on the dense output and its switching functions, all of them
+    /// with the right-hand side (`forced`) or those of the state alone: `probe`, `probe_g`.
+    fn probe_at<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, theta: f64, modes: &S::Modes, forced: bool) {
         let t1 = 1.0 - theta;
         for i in 0..N {
             let d = &self.dense;
             self.probe[i] = d[0][i] + theta * (d[1][i] + t1 * (d[2][i] + theta * (d[3][i] + t1 * d[4][i])));
         }
-        sys.eval(t + theta * h, &self.probe, modes, &mut self.probe_dy, &mut self.probe_g);
-        self.stats.rhs_evals += 1;
-        self.stats.locating += 1;
+        self.stats.probes += 1;
+        if forced {
+            sys.eval(t + theta * h, &self.probe, modes, &mut self.probe_dy, &mut self.probe_g);
+            self.stats.rhs_evals += 1;
+            self.stats.locating += 1;
+        } else {
+            self.probe_g = self.g[0];
+            sys.switching_of_state(t + theta * h, &self.probe, modes, &mut self.probe_g);
+        }
+    }
+}
+
+/// `acc += a·k`, component by component.
+fn axpy<const N: usize>(acc: &mut [f64; N], a: f64, k: &[f64; N]) {
+    for (s, k) in acc.iter_mut().zip(k) {
+        *s += a * k;
     }
 }

@@ -28,6 +28,13 @@ pub trait Hybrid<const N: usize, const G: usize> {
         g: &mut [f64; G],
     ) -> Result<(), Failure>;
 
+    /// The switching functions that the state alone determines, at `(t, y)`, written into `g`;
+    /// those bounded by forces (which need [`Hybrid::eval`]) are left as they are.
+    fn switching_of_state(&self, t: f64, y: &[f64; N], modes: &Self::Modes, g: &mut [f64; G]);
+
+    /// Marks the switching functions that are bounded by forces under `modes`.
+    fn bounded_by_force(&self, modes: &Self::Modes, mask: &mut [bool; G]);
+
     /// Absolute error allowed per unit of tolerance, for each component (0: not controlled).
     fn error_scale(&self) -> &[f64; N];
 }
@@ -52,6 +59,9 @@ pub struct Stats {
     pub events: u64,
     /// Right-hand sides spent locating events (part of `rhs_evals`).
     pub locating: u64,
+    /// Points of the dense output where switching functions were evaluated to locate events,
+    /// with the right-hand side (`locating`) or from the state alone.
+    pub probes: u64,
 }
 
 pub(crate) fn first_hit<const G: usize>(g: &[f64; G]) -> bool {
