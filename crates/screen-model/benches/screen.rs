@@ -1,14 +1,15 @@
-//! Benchmarks of the core: one right-hand side, and one simulated second of steady operation
-//! per integrator. Each simulated-second benchmark also prints its real-time factor.
+//! Benchmarks of the core: one right-hand side over the states of a revolution in each steady
+//! case, and one simulated second of steady operation per integrator. Each simulated-second
+//! benchmark also prints its real-time factor.
 
 use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use drives::Kloss;
-use screen_model::modes::NG;
+use screen_model::modes::{Modes, NG};
 use screen_model::rhs::{evaluate, Law};
-use screen_model::state::{Load, N};
+use screen_model::state::{Load, State, N};
 use screen_model::{Model, Params, Settings, Simulator};
 
 /// A simulator in steady operation: 8 s of Kloss start-up from rest.
@@ -29,19 +30,49 @@ fn cases() -> Vec<(String, Params)> {
     out
 }
 
+/// States and modes met in steady operation: one every 1/64 of a revolution over one
+/// revolution, after 8 s of start-up.
+fn steady_states(p: Params) -> Vec<(State, Modes)> {
+    let kloss = Kloss::default();
+    let mut sim = steady_state(p, Settings::default());
+    let revolution = 2.0 * std::f64::consts::PI / 104.0;
+    (0..64)
+        .map(|_| {
+            sim.step_driven(revolution / 64.0, |_, w| kloss.moment(w)).unwrap();
+            (*sim.state(), *sim.modes())
+        })
+        .collect()
+}
+
+/// One right-hand side in each of the ten steady cases, averaged over the states and modes of
+/// one revolution; and the literal law at the first of them.
 fn rhs(c: &mut Criterion) {
-    let p = Params::throw_3_2();
-    let sim = steady_state(p, Settings::default());
-    let model = Model::new(p).unwrap();
-    let (y, modes) = (*sim.state(), *sim.modes());
     let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
     let load = Load { m: -20.0, q_x: 0.0, q_y: 0.0 };
-    c.bench_function("rhs modal", |b| {
-        b.iter(|| evaluate(&model, black_box(&y), Law::Modal(&modes), &load, &mut dy, &mut g))
-    });
-    c.bench_function("rhs literal", |b| {
-        b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g))
-    });
+    let mut group = c.benchmark_group("rhs per evaluation");
+    for (name, p) in cases() {
+        let model = Model::new(p).unwrap();
+        let states = steady_states(p);
+        let per_state = states.len() as u32;
+        group.bench_function(format!("modal {name}"), |b| {
+            b.iter_custom(|iters| {
+                let t0 = std::time::Instant::now();
+                for _ in 0..iters {
+                    for (y, modes) in &states {
+                        evaluate(&model, black_box(y), Law::Modal(modes), &load, &mut dy, &mut g);
+                    }
+                }
+                t0.elapsed() / per_state
+            })
+        });
+        if p.feed_ratio == 0.2 {
+            let y = states[0].0;
+            group.bench_function(format!("literal {name}"), |b| {
+                b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g))
+            });
+        }
+    }
+    group.finish();
 }
 
 fn simulated_second(c: &mut Criterion) {

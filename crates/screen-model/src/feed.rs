@@ -26,19 +26,21 @@ impl Stack {
     }
 }
 
-/// The blocks of a stack from the top down, as `(lo, hi)`: bodies `lo..=hi` joined by held
-/// joints, the joint under `lo` not held (or `lo` = 0).
-fn blocks(held: &[bool; LAYERS]) -> impl Iterator<Item = (usize, usize)> + '_ {
-    let mut top = LAYERS;
-    std::iter::from_fn(move || {
-        let hi = top.checked_sub(1)?;
-        let mut lo = hi;
+/// The blocks of a stack from the top down, as `(lo, hi)`: bodies `lo..hi` joined by held
+/// joints, the joint under `lo` not held (or `lo` = 0); the number of blocks.
+fn blocks(held: &[bool; LAYERS]) -> ([(usize, usize); LAYERS], usize) {
+    let mut out = [(0, 0); LAYERS];
+    let (mut n, mut hi) = (0, LAYERS);
+    while hi > 0 {
+        let mut lo = hi - 1;
         while lo > 0 && held[lo] {
             lo -= 1;
         }
-        top = lo;
-        Some((lo, hi))
-    })
+        out[n] = (lo, hi);
+        n += 1;
+        hi = lo;
+    }
+    (out, n)
 }
 
 /// A column normal to the riddle, solved: the force `F_c` of each contact on the element above
@@ -67,24 +69,25 @@ impl Column {
             return;
         }
         let mut above = 0.0;
-        for (lo, hi) in blocks(held) {
+        let (list, n) = blocks(held);
+        for &(lo, hi) in &list[..n] {
             if lo == 0 && held[0] {
-                // F_c = (hi − c + 1)·m·(a + g_n) + F_above: what the bodies above c need.
-                for c in 0..=hi {
-                    let carried = stack.mass[hi - c];
+                // F_c = (hi − c)·m·(a + g_n) + F_above: what the bodies above c need.
+                for c in 0..hi {
+                    let carried = stack.mass[hi - 1 - c];
                     self.slope[c] = carried;
                     self.offset[c] = carried * g_normal + above;
                 }
-                self.on_sieve = hi + 1;
+                self.on_sieve = hi;
                 return;
             }
-            let acc = (free[lo] - above) * stack.inv_mass[hi - lo] - g_normal;
+            let acc = (free[lo] - above) * stack.inv_mass[hi - 1 - lo] - g_normal;
             self.slope[lo] = 0.0;
             self.offset[lo] = free[lo];
             self.free_acc[lo] = acc;
-            for c in lo + 1..=hi {
+            for c in lo + 1..hi {
                 self.slope[c] = 0.0;
-                self.offset[c] = (acc + g_normal) * stack.mass[hi - c] + above;
+                self.offset[c] = (acc + g_normal) * stack.mass[hi - 1 - c] + above;
                 self.free_acc[c] = acc;
             }
             above = free[lo];
@@ -153,19 +156,20 @@ impl Layers {
         let mut out = Layers { traction: [Lin::ZERO; LAYERS], acc: [Lin::ZERO; LAYERS] };
         let gravity = Lin { c: g_along, ..Lin::ZERO };
         let mut above = Lin::ZERO;
-        for (lo, hi) in blocks(held) {
+        let (list, n) = blocks(held);
+        for &(lo, hi) in &list[..n] {
             let on_sieve = lo == 0 && held[0];
             let acc = if on_sieve {
                 sieve
             } else {
                 out.traction[lo] = free[lo];
-                (free[lo] - above) * stack.inv_mass[hi - lo] + gravity
+                (free[lo] - above) * stack.inv_mass[hi - 1 - lo] + gravity
             };
             // A held interface carries what the layers above it need.
-            for c in (if on_sieve { lo } else { lo + 1 })..=hi {
-                out.traction[c] = (acc - gravity) * stack.mass[hi - c] + above;
+            for c in (if on_sieve { lo } else { lo + 1 })..hi {
+                out.traction[c] = (acc - gravity) * stack.mass[hi - 1 - c] + above;
             }
-            out.acc[lo..=hi].fill(acc);
+            out.acc[lo..hi].fill(acc);
             above = out.traction[lo];
         }
         out
