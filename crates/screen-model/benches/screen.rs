@@ -99,8 +99,11 @@ fn simulated_second(c: &mut Criterion) {
                     d
                 })
             });
-            wall.sort_by(f64::total_cmp);
-            println!("real-time factor, {method} {name}: {:.0}", 1.0 / wall[wall.len() / 2]);
+            // A benchmark left out by a filter has no samples.
+            if !wall.is_empty() {
+                wall.sort_by(f64::total_cmp);
+                println!("real-time factor, {method} {name}: {:.0}", 1.0 / wall[wall.len() / 2]);
+            }
         }
     }
     group.finish();
