@@ -1,27 +1,30 @@
 //! The fifth-order induction-machine model in the stationary (αβ) frame, MODEL.md "Drive
-//! models", 2.: four flux linkages are the states; the shaft speed `omega` is an input.
+//! models", 2.: the flux linkages of the stator and of each rotor circuit are the states; the
+//! shaft speed `omega` is an input. One model for the single and the double cage
+//! ([`Circuit`]): they differ only in their rotor circuits.
 //!
 //! Amplitude-invariant αβ quantities: a balanced phase current of amplitude `Î` is a vector of
 //! length `Î`, so powers and moments carry the factor 3/2.
 //!
-//! `dψ_s/dt = v_s − R_s·i_s`, `dψ_r/dt = −R_r·i_r + j·p·omega·ψ_r`,
-//! `ψ_s = L_s·i_s + L_m·i_r`, `ψ_r = L_m·i_s + L_r·i_r`, `M = (3/2)·p·(ψ_s × i_s)`.
+//! `dψ_s/dt = v_s − R_s·i_s`, `dψ_rk/dt = −R_rk·i_rk + j·p·omega·ψ_rk`,
+//! `ψ_w = L_σw·i_w + L_m·Σ i`, `M = (3/2)·p·(ψ_s × i_s)`.
 
+use crate::circuit::{self, Circuit};
 use crate::rk4::rk4_step;
-use crate::{Machine, Mains, ParamError, Phase, Program};
+use crate::{DoubleCage, Machine, Mains, ParamError, Phase, Program};
 
 /// Index of `ψ_sα`, stator flux linkage, α component, in the state, V·s.
 pub const PSI_S_ALPHA: usize = 0;
 /// Index of `ψ_sβ`, stator flux linkage, β component, V·s.
 pub const PSI_S_BETA: usize = 1;
-/// Index of `ψ_rα`, rotor flux linkage referred to the stator, α component, V·s.
+/// Index of `ψ_rα`, (first) rotor flux linkage referred to the stator, α component, V·s.
 pub const PSI_R_ALPHA: usize = 2;
-/// Index of `ψ_rβ`, rotor flux linkage referred to the stator, β component, V·s.
+/// Index of `ψ_rβ`, (first) rotor flux linkage referred to the stator, β component, V·s.
 pub const PSI_R_BETA: usize = 3;
 
-/// Sub-steps satisfy `h·(R_s/(σL_s) + R_r/(σL_r) + omega_e + p·|omega|) ≤ SUB_STEP_SCALE`:
-/// the sum bounds the electrical eigenvalues' modulus (README, "Sub-steps"); RK4 is stable to
-/// about 2.8 there, and 0.3 keeps the error of the 50 Hz steady state below 1e-4.
+/// Sub-steps satisfy `h·(electrical rate + omega_e + p·|omega|) ≤ SUB_STEP_SCALE`: the sum
+/// bounds the electrical eigenvalues' modulus (README, "Sub-steps"); RK4 is stable to about
+/// 2.8 there, and 0.3 keeps the error of the 50 Hz steady state below 1e-4.
 pub const SUB_STEP_SCALE: f64 = 0.3;
 
 /// The outputs of the drive at one instant.
@@ -36,26 +39,31 @@ pub struct Outputs {
     pub p_el: f64,
 }
 
-/// The dq induction motor: constants, supply, program and the four flux linkages.
+/// The dq induction motor: circuit constants, supply, program and the `N` flux linkages.
 #[derive(Clone, Debug, PartialEq)]
-pub struct InductionMotor {
-    machine: Machine,
+pub struct Dq<C, const N: usize> {
+    machine: C,
     mains: Mains,
     program: Program,
-    psi: [f64; 4],
+    psi: [f64; N],
 }
 
-impl InductionMotor {
+/// The single-cage motor: four flux states.
+pub type InductionMotor = Dq<Machine, 4>;
+/// The double-cage motor: six flux states (`double_cage::PSI_R2_ALPHA`, `…_BETA` last).
+pub type DoubleCageMotor = Dq<DoubleCage, 6>;
+
+impl<C: Circuit<N>, const N: usize> Dq<C, N> {
     /// A de-energised motor (all fluxes zero) after checking every parameter.
-    pub fn new(machine: Machine, mains: Mains, program: Program) -> Result<Self, ParamError> {
+    pub fn new(machine: C, mains: Mains, program: Program) -> Result<Self, ParamError> {
         machine.validate()?;
         mains.validate()?;
         program.validate()?;
-        Ok(InductionMotor { machine, mains, program, psi: [0.0; 4] })
+        Ok(Dq { machine, mains, program, psi: [0.0; N] })
     }
 
-    /// The machine constants.
-    pub fn machine(&self) -> &Machine {
+    /// The circuit constants.
+    pub fn machine(&self) -> &C {
         &self.machine
     }
 
@@ -69,25 +77,24 @@ impl InductionMotor {
         &self.program
     }
 
-    /// The state `[ψ_sα, ψ_sβ, ψ_rα, ψ_rβ]`, V·s (an FMU snapshot).
-    pub fn state(&self) -> [f64; 4] {
+    /// The state `[ψ_sα, ψ_sβ, ψ_rα, ψ_rβ, …]`, V·s (an FMU snapshot).
+    pub fn state(&self) -> [f64; N] {
         self.psi
     }
 
+    /// The state as a slice (for a snapshot of any circuit).
+    pub fn fluxes(&self) -> &[f64] {
+        &self.psi
+    }
+
     /// Restores a state taken by [`state`](Self::state).
-    pub fn set_state(&mut self, psi: [f64; 4]) {
+    pub fn set_state(&mut self, psi: [f64; N]) {
         self.psi = psi;
     }
 
-    /// `(i_s, i_r)` from the fluxes: the inverse of the inductance matrix, A.
-    pub fn currents(&self, x: &[f64; 4]) -> ([f64; 2], [f64; 2]) {
-        let m = &self.machine;
-        let d = m.det();
-        let i = |own: f64, own_l: f64, other: f64| (own_l * own - m.l_m * other) / d;
-        (
-            [i(x[PSI_S_ALPHA], m.l_r(), x[PSI_R_ALPHA]), i(x[PSI_S_BETA], m.l_r(), x[PSI_R_BETA])],
-            [i(x[PSI_R_ALPHA], m.l_s(), x[PSI_S_ALPHA]), i(x[PSI_R_BETA], m.l_s(), x[PSI_S_BETA])],
-        )
+    /// The winding currents of state `x` with the stator connected, A (same layout).
+    pub fn currents(&self, x: &[f64; N]) -> [f64; N] {
+        circuit::currents(&self.machine, x, 0)
     }
 
     /// The stator voltage vector for `phase`, or `None` when the stator is disconnected, V.
@@ -105,40 +112,37 @@ impl InductionMotor {
     }
 
     /// `dx/dt` at time `t`, state `x` and shaft speed `omega` (rad/s), written into `out`.
-    pub fn derivatives(&self, t: f64, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
+    pub fn derivatives(&self, t: f64, x: &[f64; N], omega: f64, out: &mut [f64; N]) {
         self.rates(self.program.phase(t), x, omega, out);
     }
 
     /// `dx/dt` under `phase` (for an integrator that cuts its steps at the switching instants
     /// and holds each segment's regime, see [`Program::phase_in_segment`]).
-    pub fn rates(&self, phase: Phase, x: &[f64; 4], omega: f64, out: &mut [f64; 4]) {
+    pub fn rates(&self, phase: Phase, x: &[f64; N], omega: f64, out: &mut [f64; N]) {
         let m = &self.machine;
         let omega_r = m.pole_pairs() * omega;
         let v_s = self.stator_voltage(phase);
-        let (i_s, i_r) = match v_s {
-            Some(_) => self.currents(x),
-            // Open stator: i_s = 0, so i_r = ψ_r/L_r and ψ_s follows ψ_s = (L_m/L_r)·ψ_r.
-            None => ([0.0; 2], [x[PSI_R_ALPHA] / m.l_r(), x[PSI_R_BETA] / m.l_r()]),
-        };
-        out[PSI_R_ALPHA] = -m.r_r * i_r[0] - omega_r * x[PSI_R_BETA];
-        out[PSI_R_BETA] = -m.r_r * i_r[1] + omega_r * x[PSI_R_ALPHA];
-        match v_s {
-            Some(v) => {
-                out[PSI_S_ALPHA] = v[0] - m.r_s * i_s[0];
-                out[PSI_S_BETA] = v[1] - m.r_s * i_s[1];
-            }
-            None => {
-                let k = m.l_m / m.l_r();
-                out[PSI_S_ALPHA] = k * out[PSI_R_ALPHA];
-                out[PSI_S_BETA] = k * out[PSI_R_BETA];
-            }
+        // Open stator: i_s = 0, the rotor circuits alone carry the main field.
+        let first = if v_s.is_some() { 0 } else { 1 };
+        let i = circuit::currents(m, x, first);
+        for w in 1..N / 2 {
+            let (a, b) = (2 * w, 2 * w + 1);
+            out[a] = -m.resistance(w) * i[a] - omega_r * x[b];
+            out[b] = -m.resistance(w) * i[b] + omega_r * x[a];
         }
+        let [a, b] = match v_s {
+            Some(v) => [v[0] - m.resistance(0) * i[PSI_S_ALPHA], v[1] - m.resistance(0) * i[PSI_S_BETA]],
+            // ψ_s = ψ_m on the open-stator manifold, and ψ_m is linear in the rotor fluxes.
+            None => circuit::magnetising_flux(m, out, 1),
+        };
+        out[PSI_S_ALPHA] = a;
+        out[PSI_S_BETA] = b;
     }
 
     /// `M = (3/2)·p·(ψ_sα·i_sβ − ψ_sβ·i_sα)` of state `x`, N·m.
-    pub fn moment(&self, x: &[f64; 4]) -> f64 {
-        let (i_s, _) = self.currents(x);
-        1.5 * self.machine.pole_pairs() * (x[PSI_S_ALPHA] * i_s[1] - x[PSI_S_BETA] * i_s[0])
+    pub fn moment(&self, x: &[f64; N]) -> f64 {
+        let i = self.currents(x);
+        1.5 * self.machine.pole_pairs() * (x[PSI_S_ALPHA] * i[PSI_S_BETA] - x[PSI_S_BETA] * i[PSI_S_ALPHA])
     }
 
     /// Moment, current and electrical power of the present state at time `t`.
@@ -146,7 +150,8 @@ impl InductionMotor {
         let Some(v) = self.stator_voltage(self.program.phase(t)) else {
             return Outputs::default();
         };
-        let (i_s, _) = self.currents(&self.psi);
+        let i = self.currents(&self.psi);
+        let i_s = [i[PSI_S_ALPHA], i[PSI_S_BETA]];
         Outputs {
             m: self.moment(&self.psi),
             i_s: i_s[0].hypot(i_s[1]) / std::f64::consts::SQRT_2,
@@ -157,7 +162,7 @@ impl InductionMotor {
     /// The longest sub-step at shaft speed `omega`, s (see [`SUB_STEP_SCALE`]).
     pub fn max_sub_step(&self, omega: f64) -> f64 {
         let m = &self.machine;
-        SUB_STEP_SCALE / (m.electrical_rate() + self.mains.omega_e() + m.pole_pairs() * omega.abs())
+        SUB_STEP_SCALE / (circuit::electrical_rate(m) + self.mains.omega_e() + m.pole_pairs() * omega.abs())
     }
 
     /// Advances the fluxes from `t` by `h` while the shaft speed goes linearly from
@@ -177,10 +182,11 @@ impl InductionMotor {
         self.psi = psi;
     }
 
-    /// Puts the state on the open-stator manifold `i_s = 0` (the instant of disconnection).
-    pub fn open_stator(&self, psi: &mut [f64; 4]) {
-        let k = self.machine.l_m / self.machine.l_r();
-        psi[PSI_S_ALPHA] = k * psi[PSI_R_ALPHA];
-        psi[PSI_S_BETA] = k * psi[PSI_R_BETA];
+    /// Puts the state on the open-stator manifold `i_s = 0`, `ψ_s = ψ_m` (the instant of
+    /// disconnection).
+    pub fn open_stator(&self, psi: &mut [f64; N]) {
+        let [a, b] = circuit::magnetising_flux(&self.machine, psi, 1);
+        psi[PSI_S_ALPHA] = a;
+        psi[PSI_S_BETA] = b;
     }
 }

@@ -1,6 +1,8 @@
 #![doc = include_str!("../README.md")]
 #![forbid(unsafe_code)]
 
+pub mod circuit;
+pub mod double_cage;
 pub mod dq;
 pub mod kloss;
 pub mod machine;
@@ -9,7 +11,9 @@ pub mod run_up;
 pub mod steady;
 pub mod supply;
 
-pub use dq::{InductionMotor, Outputs};
+pub use circuit::Circuit;
+pub use double_cage::DoubleCage;
+pub use dq::{DoubleCageMotor, InductionMotor, Outputs};
 pub use kloss::{kloss_moment, Kloss};
 pub use machine::{Catalogue, Machine};
 pub use run_up::RunUp;

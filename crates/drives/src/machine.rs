@@ -1,7 +1,7 @@
 //! The constants of the squirrel-cage machine (per phase, star equivalent, referred to the stator)
 //! and the catalogue data they were derived from (README, "Source of the machine constants").
 
-use crate::{require_positive, ParamError};
+use crate::{require_positive, Circuit, ParamError};
 
 /// Equivalent-circuit constants of a three-phase squirrel-cage induction machine.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -61,16 +61,24 @@ impl Machine {
     pub fn l_r(&self) -> f64 {
         self.l_lr + self.l_m
     }
+}
 
-    /// `D = L_s·L_r − L_m²`: determinant of the inductance matrix, H².
-    pub fn det(&self) -> f64 {
-        self.l_s() * self.l_r() - self.l_m * self.l_m
+/// The single cage: the stator and one rotor circuit.
+impl Circuit<4> for Machine {
+    fn pole_pairs(&self) -> f64 {
+        Machine::pole_pairs(self)
     }
-
-    /// `R_s/(σ·L_s) + R_r/(σ·L_r)`, `σ = D/(L_s·L_r)`: the decay rates of the electrical
-    /// transients at standstill, 1/s; a bound on the real parts of the electrical eigenvalues.
-    pub fn electrical_rate(&self) -> f64 {
-        (self.r_s * self.l_r() + self.r_r * self.l_s()) / self.det()
+    fn l_m(&self) -> f64 {
+        self.l_m
+    }
+    fn resistance(&self, w: usize) -> f64 {
+        [self.r_s, self.r_r][w]
+    }
+    fn leakage(&self, w: usize) -> f64 {
+        [self.l_ls, self.l_lr][w]
+    }
+    fn validate(&self) -> Result<(), ParamError> {
+        Machine::validate(self)
     }
 }
 

@@ -1,8 +1,9 @@
-//! Steady states of the equivalent circuit: the static moment–slip curve (Thevenin form),
-//! the stator current, the breakdown point and the DC-braking characteristic.
+//! Steady states of the equivalent circuit (any number of rotor circuits in parallel behind
+//! the main field): the static moment–slip curve, the stator current and power factor, the
+//! breakdown point, and the DC-braking characteristic of the single cage.
 
 use crate::kloss::kloss_moment;
-use crate::{Machine, Mains};
+use crate::{Circuit, Machine, Mains};
 
 /// A complex number: only the few operations the circuit needs.
 #[derive(Clone, Copy, Debug)]
@@ -12,9 +13,6 @@ impl C {
     fn add(self, o: C) -> C {
         C(self.0 + o.0, self.1 + o.1)
     }
-    fn mul(self, o: C) -> C {
-        C(self.0 * o.0 - self.1 * o.1, self.0 * o.1 + self.1 * o.0)
-    }
     fn div(self, o: C) -> C {
         let d = o.0 * o.0 + o.1 * o.1;
         C((self.0 * o.0 + self.1 * o.1) / d, (self.1 * o.0 - self.0 * o.1) / d)
@@ -22,50 +20,74 @@ impl C {
     fn abs2(self) -> f64 {
         self.0 * self.0 + self.1 * self.1
     }
+    fn inv(self) -> C {
+        C(1.0, 0.0).div(self)
+    }
 }
 
-/// The Thevenin equivalent seen by the rotor branch: `(V_th, Z_th)`, phase rms volts and ohms.
-fn thevenin(m: &Machine, mains: &Mains) -> (C, C) {
+/// The circuit at slip `s`: the rotor admittance `Y_r = Σ_k s/(R_rk + j·s·X_lrk)` (so `s = 0`
+/// is an open rotor), the impedance `Z_p` of the main field in parallel with it, and the input
+/// impedance `Z = R_s + j·X_ls + Z_p`, all per phase.
+struct AtSlip {
+    y_r: C,
+    z_p: C,
+    z: C,
+}
+
+fn at_slip<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains, s: f64) -> AtSlip {
     let w = mains.omega_e();
-    let v = C(mains.u_line / 3f64.sqrt(), 0.0);
-    let z_m = C(0.0, w * m.l_m);
-    let z_s = C(m.r_s, w * m.l_ls);
-    let loop_z = z_s.add(z_m);
-    (v.mul(z_m).div(loop_z), z_m.mul(z_s).div(loop_z))
+    let y_r = (1..N / 2).fold(C(0.0, 0.0), |y, k| y.add(C(s, 0.0).div(C(m.resistance(k), s * w * m.leakage(k)))));
+    let z_p = C(0.0, -1.0 / (w * m.l_m())).add(y_r).inv();
+    AtSlip { y_r, z_p, z: C(m.resistance(0), w * m.leakage(0)).add(z_p) }
 }
 
 /// `omega_s = ±2·pi·f/p`: synchronous shaft speed, signed by the drive sense, rad/s.
-pub fn omega_s(m: &Machine, mains: &Mains) -> f64 {
+pub fn omega_s<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains) -> f64 {
     mains.sense.sign() * mains.omega_e() / m.pole_pairs()
 }
 
-/// `M(s) = 3·p·|V_th|²·R_r·s / (omega_e·|s·(Z_th + j·X_lr) + R_r|²)`: the static moment at slip
-/// `s = (omega_s − omega)/omega_s`, signed by the drive sense, N·m. Written without `R_r/s`,
-/// so `s = 0` gives 0.
-pub fn moment(m: &Machine, mains: &Mains, s: f64) -> f64 {
-    let (v_th, z_th) = thevenin(m, mains);
-    let w = mains.omega_e();
-    let rotor_loop = C(s * z_th.0 + m.r_r, s * (z_th.1 + w * m.l_lr));
-    let magnitude = 3.0 * m.pole_pairs() * v_th.abs2() * m.r_r * s / (w * rotor_loop.abs2());
-    mains.sense.sign() * magnitude
+/// `M(s) = 3·p·|E|²·Re(Y_r)/omega_e`, `E = V·Z_p/Z` the air-gap voltage: the static moment at
+/// slip `s = (omega_s − omega)/omega_s` (the air-gap power over the synchronous speed), signed by
+/// the drive sense, N·m. `s = 0` gives 0.
+pub fn moment<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains, s: f64) -> f64 {
+    let c = at_slip(m, mains, s);
+    let e2 = phase_voltage(mains).powi(2) * c.z_p.abs2() / c.z.abs2();
+    mains.sense.sign() * 3.0 * m.pole_pairs() * e2 * c.y_r.0 / mains.omega_e()
 }
 
-/// `I_s(s)`: the stator current at slip `s`, A rms.
-pub fn current(m: &Machine, mains: &Mains, s: f64) -> f64 {
-    let w = mains.omega_e();
-    let z_m = C(0.0, w * m.l_m);
-    // Rotor branch as an admittance, s/(R_r + j·s·X_lr), so that s = 0 is an open rotor.
-    let y_r = C(s, 0.0).div(C(m.r_r, s * w * m.l_lr));
-    let z_parallel = z_m.div(C(1.0, 0.0).add(z_m.mul(y_r)));
-    let z = C(m.r_s, w * m.l_ls).add(z_parallel);
-    mains.u_line / 3f64.sqrt() / z.abs2().sqrt()
+/// `I_s(s) = V/|Z|`: the stator current at slip `s`, A rms.
+pub fn current<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains, s: f64) -> f64 {
+    phase_voltage(mains) / at_slip(m, mains, s).z.abs2().sqrt()
 }
 
-/// The breakdown point `(s_k, M_k)`: `s_k = R_r/|Z_th + j·X_lr|` and the moment there
-/// (signed by the sense), 1 and N·m.
-pub fn breakdown(m: &Machine, mains: &Mains) -> (f64, f64) {
-    let (_, z_th) = thevenin(m, mains);
-    let s_k = m.r_r / z_th.add(C(0.0, mains.omega_e() * m.l_lr)).abs2().sqrt();
+/// `cos phi(s) = Re(Z)/|Z|`: the power factor at slip `s`, 1.
+pub fn power_factor<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains, s: f64) -> f64 {
+    let z = at_slip(m, mains, s).z;
+    z.0 / z.abs2().sqrt()
+}
+
+fn phase_voltage(mains: &Mains) -> f64 {
+    mains.u_line / 3f64.sqrt()
+}
+
+/// The breakdown point `(s_k, M_k)`: the largest motoring moment for `0 < s ≤ 1` (signed by the
+/// sense), 1 and N·m. A scan on a logarithmic grid finds the peak (a double cage may have two),
+/// golden sections refine it to 1e-9 in `s`.
+pub fn breakdown<M: Circuit<N>, const N: usize>(m: &M, mains: &Mains) -> (f64, f64) {
+    let size = |s: f64| moment(m, mains, s).abs();
+    let grid = |k: i32| 10f64.powf(-3.0 * (1.0 - f64::from(k) / 300.0));
+    let best = (0..=300).max_by(|&a, &b| size(grid(a)).total_cmp(&size(grid(b)))).unwrap_or(300);
+    let (mut lo, mut hi) = (grid((best - 1).max(0)), grid((best + 1).min(300)));
+    let golden = 0.5 * (5f64.sqrt() - 1.0);
+    while hi - lo > 1e-9 {
+        let (a, b) = (hi - golden * (hi - lo), lo + golden * (hi - lo));
+        if size(a) > size(b) {
+            hi = b;
+        } else {
+            lo = a;
+        }
+    }
+    let s_k = 0.5 * (lo + hi);
     (s_k, moment(m, mains, s_k))
 }
 

@@ -1,9 +1,12 @@
 //! Physics of the dq model: its steady states against the equivalent circuit, the data sheet,
-//! the drive sense, switch-off, DC braking and the run-up with the rotor's inertia.
+//! the drive sense, switch-off, DC braking and the run-up with the rotor's inertia; for the
+//! single and the double cage.
 
-use drives::dq::{PSI_R_ALPHA, PSI_R_BETA};
+use drives::double_cage::{PSI_R2_ALPHA, PSI_R2_BETA};
+use drives::dq::{Dq, PSI_R_ALPHA, PSI_R_BETA};
 use drives::{
-    steady, BrakeCurve, Catalogue, DcBraking, InductionMotor, Kloss, Machine, Mains, Program, RunUp, Sense, Start,
+    steady, BrakeCurve, Catalogue, Circuit, DcBraking, DoubleCage, DoubleCageMotor, InductionMotor, Kloss, Machine,
+    Mains, Program, RunUp, Sense, Start,
 };
 
 const H: f64 = 1e-3;
@@ -14,7 +17,7 @@ fn motor(mains: Mains, program: Program) -> InductionMotor {
 
 /// Runs the motor at the held speed `omega` for `t_end` and returns the mean moment over the
 /// last 0.1 s and its largest deviation from that mean.
-fn settle(motor: &mut InductionMotor, omega: f64, t_end: f64) -> (f64, f64) {
+fn settle<C: Circuit<N>, const N: usize>(motor: &mut Dq<C, N>, omega: f64, t_end: f64) -> (f64, f64) {
     let n = (t_end / H).round() as usize;
     let tail = (0.1 / H) as usize;
     let mut moments = Vec::with_capacity(tail);
@@ -30,13 +33,13 @@ fn settle(motor: &mut InductionMotor, omega: f64, t_end: f64) -> (f64, f64) {
     (mean, ripple)
 }
 
-#[test]
-fn steady_moment_at_a_held_speed_lies_on_the_static_curve() {
-    let (machine, mains) = (Machine::default(), Mains::default());
+/// The dq model at held speeds settles on the static moment and current of its own circuit.
+fn settles_on_the_static_curve<C: Circuit<N>, const N: usize>(machine: C) {
+    let mains = Mains::default();
     let (s_k, _) = steady::breakdown(&machine, &mains);
     let omega_s = steady::omega_s(&machine, &mains);
     for s in [0.02, 0.047, 0.1, s_k, 0.5, 1.0] {
-        let mut m = motor(mains, Program::default());
+        let mut m = Dq::new(machine, mains, Program::default()).unwrap();
         let (mean, ripple) = settle(&mut m, omega_s * (1.0 - s), 2.0);
         let expected = steady::moment(&machine, &mains, s);
         assert!((mean / expected - 1.0).abs() < 0.02, "s = {s}: dq {mean}, circuit {expected}");
@@ -49,15 +52,30 @@ fn steady_moment_at_a_held_speed_lies_on_the_static_curve() {
 }
 
 #[test]
-fn no_moment_at_synchronous_speed() {
-    let (machine, mains) = (Machine::default(), Mains::default());
-    let mut m = motor(mains, Program::default());
+fn steady_moment_at_a_held_speed_lies_on_the_static_curve() {
+    settles_on_the_static_curve(Machine::default());
+}
+
+#[test]
+fn double_cage_at_a_held_speed_lies_on_its_static_curve() {
+    settles_on_the_static_curve(DoubleCage::default());
+}
+
+/// At synchronous speed only the magnetising power flows: no moment, `P_el = 3·I²·R_s`.
+fn no_moment_at_synchronous_speed_for<C: Circuit<N>, const N: usize>(machine: C) {
+    let mains = Mains::default();
+    let mut m = Dq::new(machine, mains, Program::default()).unwrap();
     let (mean, _) = settle(&mut m, steady::omega_s(&machine, &mains), 2.0);
     let (_, m_k) = steady::breakdown(&machine, &mains);
     assert!(mean.abs() < 1e-3 * m_k.abs(), "M(omega_s) = {mean}");
-    // Only the magnetising power flows: P_el = 3·I²·R_s.
     let out = m.outputs(2.0);
-    assert!((out.p_el / (3.0 * out.i_s * out.i_s * machine.r_s) - 1.0).abs() < 0.01);
+    assert!((out.p_el / (3.0 * out.i_s * out.i_s * machine.resistance(0)) - 1.0).abs() < 0.01);
+}
+
+#[test]
+fn no_moment_at_synchronous_speed() {
+    no_moment_at_synchronous_speed_for(Machine::default());
+    no_moment_at_synchronous_speed_for(DoubleCage::default());
 }
 
 #[test]
@@ -69,6 +87,27 @@ fn breakdown_moment_matches_the_data_sheet() {
     // Close to the Kloss defaults of MODEL.md.
     let kloss = Kloss::default();
     assert!((m_k.abs() / kloss.m_k - 1.0).abs() < 0.12 && (s_k / kloss.s_k - 1.0).abs() < 0.2);
+}
+
+/// The double cage fitted to the data sheet (README, "Double cage"): rated moment, current and
+/// power factor, starting and breakdown moment within 10 %. Its starting current stays below the
+/// data sheet's by about 30 % (the stator constants kept from the single cage limit it); the
+/// test pins that it lies between the single cage's and the data sheet's.
+#[test]
+fn double_cage_meets_the_data_sheet() {
+    let (dc, mains, cat) = (DoubleCage::default(), Mains::default(), Catalogue::four_a_112ma6());
+    let s_n = cat.s_n(dc.p);
+    let within = |name: &str, model: f64, sheet: f64, tol: f64| {
+        assert!((model / sheet - 1.0).abs() <= tol, "{name}: model {model}, data sheet {sheet}");
+    };
+    within("M(s_n)", steady::moment(&dc, &mains, s_n).abs(), cat.m_n(), 0.10);
+    within("I(s_n)", steady::current(&dc, &mains, s_n), cat.i_n(), 0.10);
+    within("cos phi(s_n)", steady::power_factor(&dc, &mains, s_n), cat.cos_phi_n, 0.10);
+    within("M_start", steady::moment(&dc, &mains, 1.0).abs(), cat.start_ratio * cat.m_n(), 0.10);
+    within("M_k", steady::breakdown(&dc, &mains).1.abs(), cat.breakdown_ratio * cat.m_n(), 0.10);
+    let i_start = steady::current(&dc, &mains, 1.0);
+    let single = steady::current(&Machine::default(), &mains, 1.0);
+    assert!(single < i_start && i_start < cat.start_current_ratio * cat.i_n(), "I_start {i_start}");
 }
 
 /// A single cage with constant constants has no current displacement in the rotor bars, so its
@@ -124,6 +163,43 @@ fn after_switch_off_no_current_and_the_rotor_flux_decays_with_t_r() {
     let t_r = machine.l_r() / machine.r_r;
     let decay = flux(&m) / before;
     assert!((decay / (-0.1 / t_r).exp() - 1.0).abs() < 1e-3, "decay {decay}, T_r = {t_r}");
+}
+
+/// The open-stator rotor in its own frame: `dψ_r/dt = −R·L_rr⁻¹·ψ_r` per axis, `L_rr` the two
+/// cages' inductance matrix. Its left eigenvectors `w` give combinations `w·ψ_r` that decay each
+/// with its own time constant `1/λ`, and the rotation at `p·omega` leaves their length alone.
+#[test]
+fn after_switch_off_no_current_and_the_two_cages_decay_with_their_own_time_constants() {
+    let dc = DoubleCage::default();
+    let mut m = DoubleCageMotor::new(dc, Mains::default(), Program::direct_on_line(0.0, 1.0)).unwrap();
+    let omega = -100.0;
+    for k in 0..1000 {
+        m.advance(k as f64 * H, H, omega, omega);
+    }
+    // A = R·L_rr⁻¹, its eigenvalues and left eigenvectors, built here from the constants.
+    let (l11, l22, l12) = (dc.l_m + dc.l_lr1, dc.l_m + dc.l_lr2, dc.l_m);
+    let det = l11 * l22 - l12 * l12;
+    let a = [[dc.r_r1 * l22 / det, -dc.r_r1 * l12 / det], [-dc.r_r2 * l12 / det, dc.r_r2 * l11 / det]];
+    let (tr, dt) = (a[0][0] + a[1][1], a[0][0] * a[1][1] - a[0][1] * a[1][0]);
+    let root = (tr * tr / 4.0 - dt).sqrt();
+    let modes = [tr / 2.0 - root, tr / 2.0 + root].map(|lambda| (lambda, [a[1][0], lambda - a[0][0]]));
+    let lengths = |m: &DoubleCageMotor| {
+        let x = m.state();
+        modes.map(|(_, w)| {
+            (w[0] * x[PSI_R_ALPHA] + w[1] * x[PSI_R2_ALPHA]).hypot(w[0] * x[PSI_R_BETA] + w[1] * x[PSI_R2_BETA])
+        })
+    };
+    let before = lengths(&m);
+    for k in 1000..1100 {
+        m.advance(k as f64 * H, H, omega, omega);
+        assert_eq!(m.outputs((k + 1) as f64 * H), Default::default());
+    }
+    let after = lengths(&m);
+    for (i, (lambda, _)) in modes.iter().enumerate() {
+        let decay = after[i] / before[i];
+        assert!((decay / (-0.1 * lambda).exp() - 1.0).abs() < 1e-3, "mode {i}: {decay}, T = {}", 1.0 / lambda);
+    }
+    assert!(modes[1].0 > 5.0 * modes[0].0, "two distinct time constants: {modes:?}");
 }
 
 #[test]

@@ -13,7 +13,7 @@ use screen_model::coupled::CoupledRun;
 use screen_model::{Outputs, Params, Settings, Simulator};
 use std::error::Error;
 use std::io::{BufWriter, Write};
-use InductionMotor::{DriveModel, Params as MotorParams};
+use InductionMotor::Params as MotorParams;
 
 /// The screen with a drive inside its integrator.
 enum Run {
@@ -63,29 +63,28 @@ fn main() -> Result<(), Box<dyn Error>> {
     let mut screen = if unbalance > 15.0 { Params::throw_5_4() } else { Params::throw_3_2() };
     screen.feed_ratio = value(&args, "--feed", 0.2)?;
     // The motor's parameters as the FMU's start values, with the program of the options.
-    let mut motor = MotorParams {
+    let motor = MotorParams {
         t_off: value(&args, "--t-off", 15.0)?,
         t_ramp: value(&args, "--t-ramp", 0.0)?,
         t_dc: value(&args, "--t-dc", 0.0)?,
         ..MotorParams::default()
     };
-    motor.model = match args.iter().position(|a| a == "--drive").and_then(|i| args.get(i + 1)).map(String::as_str) {
-        None | Some("dq") => DriveModel::Dq,
-        Some("kloss") => DriveModel::Kloss,
-        Some(other) => return Err(format!("--drive: kloss or dq, not {other}").into()),
-    };
     let (stop, sample) = (value(&args, "--stop", motor.t_off + 120.0)?, value(&args, "--sample", 5e-4)?);
     let settings = Settings::default();
     let program = motor.program();
     program.validate()?;
-    let mut run = match motor.model {
-        DriveModel::Kloss => {
+    // The screen's integrator carries the single cage's four fluxes; the double cage runs
+    // through the co-simulation only.
+    let drive = args.iter().position(|a| a == "--drive").and_then(|i| args.get(i + 1)).map(String::as_str);
+    let mut run = match drive {
+        Some("kloss") => {
             Run::Kloss { sim: Box::new(Simulator::new(screen, settings)?), law: motor.kloss_law(), program }
         }
-        DriveModel::Dq => {
+        None | Some("dq") => {
             let dq = drives::InductionMotor::new(motor.machine, motor.supply(), program)?;
             Run::Dq(Box::new(CoupledRun::new(screen, settings, dq)?))
         }
+        Some(other) => return Err(format!("--drive: kloss or dq, not {other}").into()),
     };
     let mut out = BufWriter::new(std::io::stdout().lock());
     writeln!(out, "t,M,x,y,alpha,phi,omega,v_transport,x_layer1,x_layer2,x_layer3,x_layer4")?;

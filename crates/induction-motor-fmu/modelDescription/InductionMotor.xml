@@ -8,7 +8,7 @@
   fmiVersion="2.0"
   modelName="InductionMotor"
   guid="@GUID@"
-  description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the fifth-order dq model, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
+  description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the dq model with a single-cage or a double-cage rotor, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
   version="0.1.0"
   generationTool="induction-motor-fmu build.rs"
   variableNamingConvention="flat"
@@ -65,8 +65,8 @@
     <ScalarVariable name="P_el" valueReference="4" causality="output" variability="continuous" description="P_el: electrical power drawn from the supply (dq model); for the Kloss model the air-gap power M times the field speed">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive_model" valueReference="100" causality="parameter" variability="fixed" description="drive model: 1 kloss, the static characteristic M = 2·M_k·s·s_k/(s² + s_k²) (MODEL.md, Drive models, 1.); 2 dq, the fifth-order induction machine in the stationary frame (MODEL.md, Drive models, 2.)">
-      <Integer start="2" min="1" max="2"/>
+    <ScalarVariable name="drive_model" valueReference="100" causality="parameter" variability="fixed" description="drive model: 1 kloss, the static characteristic M = 2·M_k·s·s_k/(s² + s_k²) (MODEL.md, Drive models, 1.); 2 dq, the fifth-order induction machine in the stationary frame with a single-cage rotor (R_s … p); 3 double cage, the dq machine with a double-cage rotor that meets the data sheet's starting moment (double_R_s … double_p; the default)">
+      <Integer start="3" min="1" max="3"/>
     </ScalarVariable>
     <ScalarVariable name="sense" valueReference="101" causality="parameter" variability="fixed" description="drive sense: -1 negative, the field turns with phi decreasing (MODEL.md's default); 1 positive (0 is rejected)">
       <Integer start="-1" min="-1" max="1"/>
@@ -98,22 +98,22 @@
     <ScalarVariable name="s_k" valueReference="122" causality="parameter" variability="fixed" description="s_k: breakdown slip of the Kloss characteristic">
       <Real unit="1" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="R_s" valueReference="130" causality="parameter" variability="fixed" description="R_s: stator resistance per phase (star equivalent)">
+    <ScalarVariable name="R_s" valueReference="130" causality="parameter" variability="fixed" description="R_s: stator resistance per phase (star equivalent), single cage">
       <Real unit="Ohm" start="1.9"/>
     </ScalarVariable>
-    <ScalarVariable name="R_r" valueReference="131" causality="parameter" variability="fixed" description="R_r: rotor resistance per phase, referred to the stator">
+    <ScalarVariable name="R_r" valueReference="131" causality="parameter" variability="fixed" description="R_r: rotor resistance per phase, referred to the stator, single cage">
       <Real unit="Ohm" start="1.59"/>
     </ScalarVariable>
-    <ScalarVariable name="L_ls" valueReference="132" causality="parameter" variability="fixed" description="L_ls: stator leakage inductance per phase">
+    <ScalarVariable name="L_ls" valueReference="132" causality="parameter" variability="fixed" description="L_ls: stator leakage inductance per phase, single cage">
       <Real unit="H" start="0.0119"/>
     </ScalarVariable>
-    <ScalarVariable name="L_lr" valueReference="133" causality="parameter" variability="fixed" description="L_lr: rotor leakage inductance per phase, referred to the stator">
+    <ScalarVariable name="L_lr" valueReference="133" causality="parameter" variability="fixed" description="L_lr: rotor leakage inductance per phase, referred to the stator, single cage">
       <Real unit="H" start="0.0119"/>
     </ScalarVariable>
-    <ScalarVariable name="L_m" valueReference="134" causality="parameter" variability="fixed" description="L_m: magnetising inductance per phase">
+    <ScalarVariable name="L_m" valueReference="134" causality="parameter" variability="fixed" description="L_m: magnetising inductance per phase, single cage">
       <Real unit="H" start="0.173"/>
     </ScalarVariable>
-    <ScalarVariable name="p" valueReference="135" causality="parameter" variability="fixed" description="p: number of pole pairs">
+    <ScalarVariable name="p" valueReference="135" causality="parameter" variability="fixed" description="p: number of pole pairs, single cage">
       <Integer start="3" min="1" max="100"/>
     </ScalarVariable>
     <ScalarVariable name="U" valueReference="136" causality="parameter" variability="fixed" description="U: line-to-line supply voltage, rms">
@@ -121,6 +121,30 @@
     </ScalarVariable>
     <ScalarVariable name="f" valueReference="137" causality="parameter" variability="fixed" description="f: supply frequency">
       <Real unit="Hz" start="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_R_s" valueReference="140" causality="parameter" variability="fixed" description="R_s: stator resistance per phase (star equivalent), double cage">
+      <Real unit="Ohm" start="1.9"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_L_ls" valueReference="141" causality="parameter" variability="fixed" description="L_ls: stator leakage inductance per phase, double cage">
+      <Real unit="H" start="0.0119"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_L_m" valueReference="142" causality="parameter" variability="fixed" description="L_m: magnetising inductance per phase, double cage">
+      <Real unit="H" start="0.173"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_R_r1" valueReference="143" causality="parameter" variability="fixed" description="R_r1: resistance of the outer (starting) cage per phase, referred to the stator, double cage">
+      <Real unit="Ohm" start="3.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_L_lr1" valueReference="144" causality="parameter" variability="fixed" description="L_lr1: leakage inductance of the outer (starting) cage per phase, referred to the stator, double cage">
+      <Real unit="H" start="0.0061"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_R_r2" valueReference="145" causality="parameter" variability="fixed" description="R_r2: resistance of the inner (running) cage per phase, referred to the stator, double cage">
+      <Real unit="Ohm" start="2.70"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_L_lr2" valueReference="146" causality="parameter" variability="fixed" description="L_lr2: leakage inductance of the inner (running) cage per phase, referred to the stator, double cage">
+      <Real unit="H" start="0.0393"/>
+    </ScalarVariable>
+    <ScalarVariable name="double_p" valueReference="147" causality="parameter" variability="fixed" description="p: number of pole pairs, double cage">
+      <Integer start="3" min="1" max="100"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -1,16 +1,22 @@
-//! The drive the parameters select, built when initialization ends: the Kloss law (no state)
-//! or the dq machine (four flux linkages), both under the same supply program.
+//! The drive the parameters select, built when initialization ends: the Kloss law (no state),
+//! the single-cage dq machine (four flux linkages) or the double-cage one (six), all under the
+//! same supply program.
 
 use crate::params::Params;
-use drives::{InductionMotor, Kloss, Outputs, ParamError, Phase, Program};
+use drives::{DoubleCageMotor, InductionMotor, Kloss, Outputs, ParamError, Phase, Program};
+
+/// The most flux linkages a drive has (the double cage's six).
+pub const MAX_FLUXES: usize = 6;
 
 /// The `drive_model` codes of the modelDescription.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum DriveModel {
     /// The static Kloss characteristic (code 1).
     Kloss,
-    /// The fifth-order dq induction machine (code 2).
+    /// The fifth-order dq induction machine with a single cage (code 2).
     Dq,
+    /// The dq induction machine with a double-cage rotor (code 3, the default).
+    DoubleCage,
 }
 
 impl DriveModel {
@@ -18,6 +24,7 @@ impl DriveModel {
         match self {
             DriveModel::Kloss => 1,
             DriveModel::Dq => 2,
+            DriveModel::DoubleCage => 3,
         }
     }
 
@@ -25,6 +32,7 @@ impl DriveModel {
         match code {
             1 => Some(DriveModel::Kloss),
             2 => Some(DriveModel::Dq),
+            3 => Some(DriveModel::DoubleCage),
             _ => None,
         }
     }
@@ -33,11 +41,12 @@ impl DriveModel {
 pub enum Drive {
     Kloss { law: Kloss, program: Program },
     Dq(InductionMotor),
+    DoubleCage(DoubleCageMotor),
 }
 
 impl Drive {
-    /// The selected drive after checking every parameter it uses (the machine constants too
-    /// for the Kloss law: its braking comes from them).
+    /// The selected drive after checking every parameter it uses (the single cage's machine
+    /// constants too for the Kloss law: its braking comes from them).
     pub fn new(p: &Params) -> Result<Drive, ParamError> {
         let program = p.program();
         match p.model {
@@ -49,6 +58,7 @@ impl Drive {
                 Ok(Drive::Kloss { law, program })
             }
             DriveModel::Dq => InductionMotor::new(p.machine, p.supply(), program).map(Drive::Dq),
+            DriveModel::DoubleCage => DoubleCageMotor::new(p.double_cage, p.supply(), program).map(Drive::DoubleCage),
         }
     }
 
@@ -66,27 +76,34 @@ impl Drive {
                 Outputs { m, i_s: 0.0, p_el }
             }
             Drive::Dq(motor) => motor.outputs(t),
+            Drive::DoubleCage(motor) => motor.outputs(t),
         }
     }
 
     /// Advances from `t` by `h` while the speed goes linearly from `omega_start` to `omega_end`.
     pub fn advance(&mut self, t: f64, h: f64, omega_start: f64, omega_end: f64) {
-        if let Drive::Dq(motor) = self {
-            motor.advance(t, h, omega_start, omega_end);
-        }
-    }
-
-    /// The flux linkages (zero for the Kloss law, which has none), V·s.
-    pub fn state(&self) -> [f64; 4] {
         match self {
-            Drive::Kloss { .. } => [0.0; 4],
-            Drive::Dq(motor) => motor.state(),
+            Drive::Kloss { .. } => {}
+            Drive::Dq(motor) => motor.advance(t, h, omega_start, omega_end),
+            Drive::DoubleCage(motor) => motor.advance(t, h, omega_start, omega_end),
         }
     }
 
-    pub fn set_state(&mut self, psi: [f64; 4]) {
-        if let Drive::Dq(motor) = self {
-            motor.set_state(psi);
+    /// The flux linkages (none for the Kloss law), V·s.
+    pub fn state(&self) -> &[f64] {
+        match self {
+            Drive::Kloss { .. } => &[],
+            Drive::Dq(motor) => motor.fluxes(),
+            Drive::DoubleCage(motor) => motor.fluxes(),
+        }
+    }
+
+    /// Restores fluxes taken by [`state`](Self::state) (as many as it gave).
+    pub fn set_state(&mut self, psi: &[f64]) {
+        match self {
+            Drive::Kloss { .. } => {}
+            Drive::Dq(motor) => psi.try_into().into_iter().for_each(|x| motor.set_state(x)),
+            Drive::DoubleCage(motor) => psi.try_into().into_iter().for_each(|x| motor.set_state(x)),
         }
     }
 }

@@ -2,7 +2,7 @@
 //! from the parameters when initialization ends (or earlier, when an output is read during
 //! initialization).
 
-use crate::drive::{Drive, DriveModel};
+use crate::drive::{Drive, DriveModel, MAX_FLUXES};
 use crate::error::MotorError;
 use crate::params::{home, Home, Params};
 use crate::variables::{Var, DESCRIPTION};
@@ -39,7 +39,10 @@ fn integer(p: &Params, var: Var) -> Option<i32> {
     match home(var) {
         Home::Model => Some(p.model.code()),
         Home::Sense => Some(sense_code(p.sense)),
-        Home::PolePairs => Some(p.machine.p as i32),
+        Home::PolePairs(field) => {
+            let mut copy = *p;
+            Some(*field(&mut copy) as i32)
+        }
         Home::Real(_) | Home::Input | Home::Output(_) => None,
     }
 }
@@ -49,7 +52,7 @@ fn set_integer(p: &mut Params, var: Var, value: i32) -> Result<(), MotorError> {
     match home(var) {
         Home::Model => p.model = DriveModel::of(value).ok_or(bad)?,
         Home::Sense => p.sense = sense_of(value).ok_or(bad)?,
-        Home::PolePairs => p.machine.p = u32::try_from(value).ok().filter(|&n| n > 0).ok_or(bad)?,
+        Home::PolePairs(field) => *field(p) = u32::try_from(value).ok().filter(|&n| n > 0).ok_or(bad)?,
         Home::Real(_) | Home::Input | Home::Output(_) => return Err(MotorError::NoSuchValue { var, kind: "Integer" }),
     }
     Ok(())
@@ -84,7 +87,7 @@ impl Model for Motor {
             Home::Real(field) => Ok(*field(&mut self.params)),
             Home::Input => Ok(self.omega),
             Home::Output(field) => self.outputs().map(|o| field(&o)),
-            Home::Model | Home::Sense | Home::PolePairs => Err(MotorError::NoSuchValue { var, kind: "Real" }),
+            Home::Model | Home::Sense | Home::PolePairs(_) => Err(MotorError::NoSuchValue { var, kind: "Real" }),
         }
     }
 
@@ -140,7 +143,7 @@ impl Model for Motor {
         for variable in DESCRIPTION.variables {
             match home(variable.var) {
                 Home::Real(field) => w.f64(*field(&mut p)),
-                Home::Model | Home::Sense | Home::PolePairs => w.u32(integer(&p, variable.var).unwrap_or(0) as u32),
+                Home::Model | Home::Sense | Home::PolePairs(_) => w.u32(integer(&p, variable.var).unwrap_or(0) as u32),
                 Home::Input | Home::Output(_) => {}
             }
         }
@@ -149,7 +152,7 @@ impl Model for Motor {
         }
         w.bool(self.drive.is_some());
         if let Some(drive) = &self.drive {
-            drive.state().into_iter().for_each(|x| w.f64(x));
+            drive.state().iter().for_each(|&x| w.f64(x));
         }
     }
 
@@ -159,22 +162,27 @@ impl Model for Motor {
         for variable in DESCRIPTION.variables {
             match home(variable.var) {
                 Home::Real(field) => *field(&mut p) = r.f64()?,
-                Home::Model | Home::Sense | Home::PolePairs => set_integer(&mut p, variable.var, r.u32()? as i32)?,
+                Home::Model | Home::Sense | Home::PolePairs(_) => set_integer(&mut p, variable.var, r.u32()? as i32)?,
                 Home::Input | Home::Output(_) => {}
             }
         }
         let (omega, omega_rate, t) = (r.f64()?, r.f64()?, r.f64()?);
-        let psi = if r.bool()? { Some([r.f64()?, r.f64()?, r.f64()?, r.f64()?]) } else { None };
-        r.finish()?;
         // The fallible part first: a failure leaves the model as it was.
-        let drive = match psi {
-            Some(psi) => {
+        let drive = match r.bool()? {
+            true => {
                 let mut drive = Drive::new(&p)?;
-                drive.set_state(psi);
+                // As many fluxes as the selected drive has.
+                let mut psi = [0.0; MAX_FLUXES];
+                let n = drive.state().len();
+                for x in &mut psi[..n] {
+                    *x = r.f64()?;
+                }
+                drive.set_state(&psi[..n]);
                 Some(drive)
             }
-            None => None,
+            false => None,
         };
+        r.finish()?;
         *self = Motor { params: p, omega, omega_rate, t, drive };
         Ok(())
     }
@@ -207,6 +215,32 @@ mod tests {
         assert_eq!(p.kloss_law(), drives::Kloss::default(), "MODEL.md's Kloss law, braking at the default U_dc");
         assert_eq!(p.supply(), drives::Mains::default());
         assert_eq!(p.machine, drives::Machine::default());
+        assert_eq!(p.double_cage, drives::DoubleCage::default());
+        assert_eq!(p.model, DriveModel::DoubleCage);
+    }
+
+    #[test]
+    fn the_state_carries_each_drives_own_fluxes() {
+        let bytes = |model: DriveModel| {
+            let mut motor = started();
+            motor.set_integer(Var::drive_model, model.code()).unwrap();
+            motor.set_real(Var::omega, -60.0).unwrap();
+            motor.exit_initialization_mode().unwrap();
+            motor.do_step(0.0, 0.05).unwrap();
+            let mut out = Vec::new();
+            motor.write_state(&mut out);
+            (motor, out)
+        };
+        let (_, single) = bytes(DriveModel::Dq);
+        let (mut double, state) = bytes(DriveModel::DoubleCage);
+        assert_eq!(state.len(), single.len() + 2 * 8, "two more flux linkages");
+        let mut other = Motor::new();
+        other.read_state(&state).unwrap();
+        for motor in [&mut double, &mut other] {
+            motor.do_step(0.05, 0.05).unwrap();
+        }
+        assert_eq!(other.get_real(Var::M).unwrap(), double.get_real(Var::M).unwrap());
+        assert_eq!(other.get_real(Var::I_s).unwrap(), double.get_real(Var::I_s).unwrap());
     }
 
     #[test]

@@ -4,7 +4,7 @@
 
 use crate::drive::DriveModel;
 use crate::variables::Var;
-use drives::{BrakeCurve, DcBraking, Kloss, Machine, Mains, Outputs, Program, Sense, Start};
+use drives::{BrakeCurve, DcBraking, DoubleCage, Kloss, Machine, Mains, Outputs, Program, Sense, Start};
 
 /// Every parameter of the FMU; the defaults are the start values of the modelDescription.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,8 +27,11 @@ pub struct Params {
     pub t_dc: f64,
     /// `|omega_s|`, `|M_k|`, `s_k` of the Kloss law (its sense and brake come from the fields here).
     pub kloss: Kloss,
-    /// `R_s`, `R_r`, `L_ls`, `L_lr`, `L_m`, `p` of the dq model (also the Kloss law's braking).
+    /// `R_s`, `R_r`, `L_ls`, `L_lr`, `L_m`, `p` of the single-cage dq model (also the Kloss
+    /// law's braking).
     pub machine: Machine,
+    /// The double-cage dq model's own constants (`double_*`).
+    pub double_cage: DoubleCage,
     /// `U`, `f` of the supply (its sense comes from `sense`).
     pub mains: Mains,
 }
@@ -36,7 +39,7 @@ pub struct Params {
 impl Default for Params {
     fn default() -> Self {
         Params {
-            model: DriveModel::Dq,
+            model: DriveModel::DoubleCage,
             sense: Sense::Negative,
             t_on: 0.0,
             t_off: 15.0,
@@ -47,6 +50,7 @@ impl Default for Params {
             t_dc: 0.0,
             kloss: Kloss::default(),
             machine: Machine::default(),
+            double_cage: DoubleCage::default(),
             mains: Mains::default(),
         }
     }
@@ -82,8 +86,8 @@ pub enum Home {
     Model,
     /// `sense`, an Integer code.
     Sense,
-    /// `p`, an Integer.
-    PolePairs,
+    /// `p` of a dq model, an Integer.
+    PolePairs(fn(&mut Params) -> &mut u32),
     /// `omega`, the shaft speed.
     Input,
     Output(fn(&Outputs) -> f64),
@@ -112,8 +116,16 @@ pub fn home(var: Var) -> Home {
         Var::L_ls => Real(|p| &mut p.machine.l_ls),
         Var::L_lr => Real(|p| &mut p.machine.l_lr),
         Var::L_m => Real(|p| &mut p.machine.l_m),
-        Var::p => PolePairs,
+        Var::p => PolePairs(|p| &mut p.machine.p),
         Var::U => Real(|p| &mut p.mains.u_line),
         Var::f => Real(|p| &mut p.mains.f),
+        Var::double_R_s => Real(|p| &mut p.double_cage.r_s),
+        Var::double_L_ls => Real(|p| &mut p.double_cage.l_ls),
+        Var::double_L_m => Real(|p| &mut p.double_cage.l_m),
+        Var::double_R_r1 => Real(|p| &mut p.double_cage.r_r1),
+        Var::double_L_lr1 => Real(|p| &mut p.double_cage.l_lr1),
+        Var::double_R_r2 => Real(|p| &mut p.double_cage.r_r2),
+        Var::double_L_lr2 => Real(|p| &mut p.double_cage.l_lr2),
+        Var::double_p => PolePairs(|p| &mut p.double_cage.p),
     }
 }
