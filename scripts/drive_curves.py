@@ -1,11 +1,13 @@
-"""The static torque-speed curves of the two drive models in one plot: the Kloss
-characteristic of MODEL.md and the dq motor's equivalent circuit.
+"""The static torque-speed curves of the three drive models in one plot: the Kloss
+characteristic of MODEL.md and the equivalent circuits of the single-cage and the double-cage dq
+motor, with the data-sheet points of the 4A112MA6 (crates/drives/README.md).
 
     python scripts/drive_curves.py      (writes docs/figures/drive-curves.png)
 """
 
 import csv
 import io
+import math
 import subprocess
 from pathlib import Path
 
@@ -15,6 +17,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
+# The data sheet: P_n = 3 kW at n_n = 955 rpm, M_start/M_n = 2.0, M_max/M_n = 2.2.
+OMEGA_N = 955 * math.pi / 30
+M_N = 3000.0 / OMEGA_N
 
 
 def main():
@@ -24,12 +29,15 @@ def main():
     speed = [-float(r["omega"]) for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     ax.plot(speed, [-float(r["M_kloss"]) for r in rows], label="Kloss (MODEL.md defaults)")
-    ax.plot(speed, [-float(r["M_dq"]) for r in rows], label="dq motor, equivalent circuit")
+    ax.plot(speed, [-float(r["M_single"]) for r in rows], label="dq, single cage (equivalent circuit)")
+    ax.plot(speed, [-float(r["M_double"]) for r in rows], label="dq, double cage (equivalent circuit, default)")
+    ax.plot([0.0, OMEGA_N], [2.0 * M_N, M_N], "ko", label="data sheet: starting and rated moment")
+    ax.axhline(2.2 * M_N, color="k", ls=":", lw=1, label="data sheet: breakdown moment")
     ax.set_xlabel("|omega| [rad/s]")
     ax.set_ylabel("|M| [N.m]")
-    ax.set_title("Static curves of the drive models (negative drive sense shown as magnitudes)")
+    ax.set_title("Static curves of the drive models, 4A112MA6 (magnitudes, negative sense)")
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     path = ROOT / "docs" / "figures" / "drive-curves.png"
     fig.savefig(path, dpi=110)

@@ -2,7 +2,7 @@
 scripts/master.py) through start-up, steady state, switch-off and coasting to standstill,
 with a CSV, a plot with the phases marked, and a summary.
 
-    python scripts/main.py [--scenario NAME|FILE] [--motor kloss|dq] [--feed 0.2] [--unbalance 11]
+    python scripts/main.py [--scenario NAME|FILE] [--motor kloss|dq|double-cage] [--feed 0.2] [--unbalance 11]
                            [--t-off 15] [--stop 120] [--step 1e-3] [--out out]
 
 Scenarios by name: default (11 kg, feed 0.2), soft-start (V/f ramp over 4 s), braked-stop (DC
@@ -30,7 +30,8 @@ import measure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu"
-MOTOR_CODES = {"kloss": 1, "dq": 2}
+# drive_model of the motor FMU: the Kloss law, the single-cage dq model, the double-cage dq model.
+MOTOR_CODES = {"kloss": 1, "dq": 2, "double-cage": 3}
 PAPER_CASES = [(m_n, feed) for m_n in (11, 20) for feed in (0.001, 0.1, 0.2, 0.3, 0.4)]
 # What each named scenario changes in the motor's start values.
 NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 10.0, "U_dc": 40.0}}
@@ -39,7 +40,9 @@ NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 1
 def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
-    p.add_argument("--motor", choices=sorted(MOTOR_CODES), default="dq", help="drive model of the motor FMU")
+    p.add_argument("--motor", choices=list(MOTOR_CODES), default="double-cage",
+                   help="drive model of the motor FMU: kloss (MODEL.md's characteristic), dq (single cage), "
+                        "double-cage (the data sheet's starting moment)")
     p.add_argument("--feed", type=float, default=0.2, help="feed mass / m_o")
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
     p.add_argument("--t-off", type=float, default=15.0, help="supply off, s")
