@@ -54,10 +54,12 @@ pub const SUBJECTS: [Subject; 2] = [
         input_stride: -10.0,
         output: "M",
         fixed: ("R_s", 2.0),
-        enumeration: ("drive_model", "[1, 2]"),
+        enumeration: ("drive_model", "[1, 3]"),
+        // The default drive is the double cage: its own constants are checked.
         invalid: &[
-            ("R_s", -1.0, "R_s"),
-            ("L_m", 0.0, "L_m"),
+            ("double_R_s", -1.0, "R_s"),
+            ("double_L_m", 0.0, "L_m"),
+            ("double_R_r2", 0.0, "R_r2"),
             ("f", 0.0, "f"),
             ("U", -380.0, "U"),
             ("t_off", -1.0, "t_off"),

@@ -4,7 +4,8 @@
 use drives::{steady, DoubleCage, Kloss, Machine, Mains};
 
 fn main() {
-    let (kloss, single, double, mains) = (Kloss::default(), Machine::default(), DoubleCage::default(), Mains::default());
+    let (kloss, single, double, mains) =
+        (Kloss::default(), Machine::default(), DoubleCage::default(), Mains::default());
     let omega_s = kloss.synchronous_speed();
     println!("omega,slip,M_kloss,M_single,M_double");
     for k in 0..=200 {
