@@ -1,5 +1,6 @@
-//! The constants of the squirrel-cage machine (per phase, star equivalent, referred to the stator)
-//! and the catalogue data they were derived from (README, "Source of the machine constants").
+//! The constants of the single-cage machine (per phase, star equivalent, referred to the stator)
+//! and the catalogue data they were derived from (README, "Source of the machine constants"). The
+//! double cage has its own constants (`double_cage`).
 
 use crate::{require_positive, Circuit, ParamError};
 
