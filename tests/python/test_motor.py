@@ -93,6 +93,12 @@ def test_dq_at_a_held_speed_settles_on_its_static_curve(motor_path, s):
     assert abs(m - static_moment(s)) <= 0.02 * abs(static_moment(s)), (s, m, static_moment(s))
 
 
+@pytest.mark.parametrize("s", [0.02, 0.05, 0.2, 0.4, 1.0])
+def test_the_double_cage_at_a_held_speed_settles_on_its_static_curve(motor_path, s):
+    m = held(motor_path, OMEGA_S * (1 - s), 3.0, DOUBLE)
+    assert abs(-m - double_cage_moment(s)) <= 0.02 * double_cage_moment(s), (s, m, double_cage_moment(s))
+
+
 @pytest.mark.parametrize("model", [SINGLE, DOUBLE])
 def test_no_moment_at_synchronous_speed(motor_path, model):
     assert abs(held(motor_path, OMEGA_S, 1.0, model)) < 1e-3 * BREAKDOWN_DATA_SHEET
