@@ -48,15 +48,6 @@
     <Unit name="s"><BaseUnit s="1"/></Unit>
   </UnitDefinitions>
 
-  <TypeDefinitions>
-    <SimpleType name="Integrator">
-      <Enumeration>
-        <Item name="events" value="1" description="adaptive Runge-Kutta with located switching events and stick modes (accurate)"/>
-        <Item name="rk4" value="2" description="fixed-step classical Runge-Kutta of step rk4_step (first order across switches; for comparison)"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
-
   <LogCategories>
     <Category name="logEvents" description="Mode changes of the instance: instantiation, initialization, termination, reset, restored states"/>
     <Category name="logStatusError" description="Calls that return fmi2Error, with the function, the state and the offending values"/>
@@ -284,8 +275,8 @@
     </ScalarVariable>
 
     <!-- integrator settings -->
-    <ScalarVariable name="integrator" valueReference="200" causality="parameter" variability="fixed" description="integration method">
-      <Enumeration declaredType="Integrator" start="1"/>
+    <ScalarVariable name="integrator" valueReference="200" causality="parameter" variability="fixed" description="integration method: 1 events, adaptive Runge-Kutta with located switching events and stick modes (accurate); 2 rk4, fixed-step classical Runge-Kutta of step rk4_step (first order across switches; for comparison)">
+      <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="201" causality="parameter" variability="fixed" description="local error tolerance of the events integrator (the tolerance argument of fmi2SetupExperiment is not used: a result depends on the variables only)">
       <Real unit="1" start="1e-06"/>
@@ -303,94 +294,94 @@
 
   <ModelStructure>
     <Outputs>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies="1 2 3"/>
+      <Unknown index="13" dependencies="1 2 3"/>
+      <Unknown index="14" dependencies="1 2 3"/>
+      <Unknown index="15" dependencies="1 2 3"/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies=""/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies=""/>
+      <Unknown index="28" dependencies=""/>
+      <Unknown index="29" dependencies=""/>
+      <Unknown index="30" dependencies=""/>
+      <Unknown index="31" dependencies=""/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
+      <Unknown index="34" dependencies=""/>
+      <Unknown index="35" dependencies=""/>
+      <Unknown index="36" dependencies=""/>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
-      <Unknown index="10"/>
-      <Unknown index="11"/>
-      <Unknown index="12"/>
-      <Unknown index="13"/>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
+      <Unknown index="4" dependencies="47 49 52 53 54 55 56 57 58 62 69 70"/>
+      <Unknown index="5" dependencies="47 49 52 53 54 55 56 57 58 62 69 70"/>
+      <Unknown index="6" dependencies="47 49 52 53 54 55 56 57 58 62 69 70"/>
+      <Unknown index="7" dependencies="58"/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75"/>
+      <Unknown index="13" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75"/>
+      <Unknown index="14" dependencies="1 2 3 47 48 49 50 51 52 58 59 62 65 69 70 75"/>
+      <Unknown index="15" dependencies="1 2 3 47 58 62 65 70 75"/>
+      <Unknown index="16" dependencies=""/>
+      <Unknown index="17" dependencies=""/>
+      <Unknown index="18" dependencies=""/>
+      <Unknown index="19" dependencies=""/>
+      <Unknown index="20" dependencies=""/>
+      <Unknown index="21" dependencies="47 49 50 52 53 54 55 56 57 58 62 63 64 69 70"/>
+      <Unknown index="22" dependencies=""/>
+      <Unknown index="23" dependencies=""/>
+      <Unknown index="24" dependencies=""/>
+      <Unknown index="25" dependencies=""/>
+      <Unknown index="26" dependencies=""/>
+      <Unknown index="27" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70"/>
+      <Unknown index="28" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70"/>
+      <Unknown index="29" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70"/>
+      <Unknown index="30" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70"/>
+      <Unknown index="31" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="32" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="33" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="34" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="35" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="36" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="37" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="38" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="39" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="40" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="41" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70"/>
+      <Unknown index="42" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70"/>
+      <Unknown index="43" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70"/>
+      <Unknown index="44" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
+      <Unknown index="45" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
+      <Unknown index="46" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -1,7 +1,8 @@
-"""Packages one FMU from a cargo build: the modelDescription.xml that build.rs generated (with its
-GUID), the cdylib, and documentation/index.html rendered from docs/fmu/<model>.html.
+"""Packages one FMU from cargo builds, one per platform: the modelDescription.xml that build.rs
+generated (with its GUID, the same for every platform), the cdylib of each build under
+binaries/<platform>/, and documentation/index.html rendered from docs/fmu/<model>.html.
 
-usage: package_fmu.py MODEL CARGO_MESSAGES OUTPUT.fmu
+usage: package_fmu.py MODEL OUTPUT.fmu CARGO_MESSAGES...
 """
 
 import html
@@ -13,17 +14,19 @@ from pathlib import Path
 
 # Entries get this timestamp, so that the same inputs give the same bytes.
 FIXED_DATE = (1980, 1, 1, 0, 0, 0)
+# The FMI platform folder of a shared library, by its file name's ending.
+PLATFORMS = {".so": "linux64", ".dll": "win64"}
 
 
 def build_outputs(model, messages):
-    """The cdylib named MODEL and the OUT_DIR of its package's build script."""
+    """The cdylib named MODEL, its platform and the OUT_DIR of its package's build script."""
     records = [json.loads(line) for line in Path(messages).read_text().splitlines() if line.startswith("{")]
     libraries = [
         (r["package_id"], f)
         for r in records
         if r.get("reason") == "compiler-artifact" and r["target"]["name"] == model and "cdylib" in r["target"]["kind"]
         for f in r["filenames"]
-        if f.endswith(".so")
+        if Path(f).suffix in PLATFORMS
     ]
     if len(libraries) != 1:
         sys.exit(f"expected one cdylib named {model} in {messages}, found {len(libraries)}")
@@ -31,7 +34,7 @@ def build_outputs(model, messages):
     out_dirs = [r["out_dir"] for r in records if r.get("reason") == "build-script-executed" and r["package_id"] == package_id]
     if len(out_dirs) != 1:
         sys.exit(f"expected one build-script run of {package_id} in {messages}, found {len(out_dirs)}")
-    return Path(library), Path(out_dirs[0])
+    return Path(library), PLATFORMS[Path(library).suffix], Path(out_dirs[0])
 
 
 def variable_rows(root, causalities):
@@ -61,26 +64,36 @@ def documentation(model, description_xml):
     return page
 
 
-def main(model, messages, output):
-    library, out_dir = build_outputs(model, messages)
-    description = (out_dir / "modelDescription.xml").read_bytes()
-    entries = {
-        "modelDescription.xml": description,
-        f"binaries/linux64/{model}.so": library.read_bytes(),
-        "documentation/index.html": documentation(model, description).encode(),
-    }
+def main(model, output, *messages):
+    entries = {}
+    descriptions = set()
+    for m in messages:
+        library, platform, out_dir = build_outputs(model, m)
+        descriptions.add((out_dir / "modelDescription.xml").read_bytes())
+        entries[f"binaries/{platform}/{model}{library.suffix}"] = library.read_bytes()
+    if len(descriptions) != 1:
+        sys.exit(f"the builds of {model} generated different modelDescriptions")
+    description = descriptions.pop()
+    entries["modelDescription.xml"] = description
+    entries["documentation/index.html"] = documentation(model, description).encode()
+    write_archive(output, entries)
+
+
+def write_archive(output, entries):
+    """A zip of `entries` (name -> bytes), sorted and with fixed timestamps, written to a partial
+    file first so that an interrupted run leaves no broken archive."""
     output = Path(output)
-    partial = output.with_suffix(".fmu.partial")
-    with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as fmu:
+    partial = output.with_name(output.name + ".partial")
+    with zipfile.ZipFile(partial, "w", zipfile.ZIP_DEFLATED) as archive:
         for name in sorted(entries):
             info = zipfile.ZipInfo(name, FIXED_DATE)
             info.compress_type = zipfile.ZIP_DEFLATED
             info.external_attr = 0o644 << 16
-            fmu.writestr(info, entries[name])
+            archive.writestr(info, entries[name])
     partial.replace(output)
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 4:
+    if len(sys.argv) < 4:
         sys.exit(__doc__)
     main(*sys.argv[1:])

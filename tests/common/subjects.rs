@@ -20,6 +20,9 @@ pub struct Subject {
     /// Parameters that pass the declared range but describe no model: name, value, the name
     /// the message gives.
     pub invalid: &'static [(&'static str, f64, &'static str)],
+    /// Start values that select each model and program the FMU holds (a dependency of one of
+    /// them is a dependency of the FMU).
+    pub selections: &'static [&'static [(&'static str, f64)]],
 }
 
 impl Subject {
@@ -46,6 +49,7 @@ pub const SUBJECTS: [Subject; 2] = [
             ("R", 2.0, "R"),
             ("tolerance", 0.0, "tolerance"),
         ],
+        selections: &[&[], &[("integrator", 2.0)], &[("integrator", 2.0), ("literal_friction", 1.0)]],
     },
     Subject {
         model: "InductionMotor",
@@ -61,6 +65,16 @@ pub const SUBJECTS: [Subject; 2] = [
             ("f", 0.0, "f"),
             ("U", -380.0, "U"),
             ("t_off", -1.0, "t_off"),
+        ],
+        // The Kloss law turning (at standstill its moment is the same for every omega_s, and
+        // its braking moment is zero), also halfway up a V/f ramp, switched off and under DC braking.
+        selections: &[
+            &[("drive_model", 1.0), ("omega", -50.0)],
+            &[("drive_model", 2.0)],
+            &[("drive_model", 1.0), ("omega", -50.0), ("t_on", -0.5), ("t_ramp", 1.0)],
+            &[("drive_model", 1.0), ("omega", -50.0), ("t_off", 0.0)],
+            &[("drive_model", 1.0), ("omega", -50.0), ("t_off", 0.0), ("t_dc", 1.0)],
+            &[("drive_model", 2.0), ("t_off", 0.0), ("t_dc", 1.0)],
         ],
     },
 ];

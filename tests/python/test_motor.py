@@ -58,7 +58,12 @@ def held(motor_path, omega, seconds, start=None, h=1e-3):
 def test_fmpy_finds_no_problems_and_the_package_is_complete(motor_path):
     assert validate_fmu(motor_path) == []
     with zipfile.ZipFile(motor_path) as fmu:
-        assert sorted(fmu.namelist()) == ["binaries/linux64/InductionMotor.so", "documentation/index.html", "modelDescription.xml"]
+        assert sorted(fmu.namelist()) == [
+            "binaries/linux64/InductionMotor.so",
+            "binaries/win64/InductionMotor.dll",
+            "documentation/index.html",
+            "modelDescription.xml",
+        ]
         page = fmu.read("documentation/index.html").decode()
     md = read_model_description(motor_path)
     assert md.guid in page and "@GUID@" not in page

@@ -17,6 +17,7 @@ def test_the_fmu_holds_the_description_library_and_documentation(fmu_path):
     with zipfile.ZipFile(fmu_path) as fmu:
         assert sorted(fmu.namelist()) == [
             "binaries/linux64/SuspendedScreen.so",
+            "binaries/win64/SuspendedScreen.dll",
             "documentation/index.html",
             "modelDescription.xml",
         ]
@@ -30,9 +31,9 @@ def test_the_fmu_holds_the_description_library_and_documentation(fmu_path):
 
 
 def test_packaging_is_reproducible(fmu_path, tmp_path):
-    messages = ROOT / "target" / "fmu" / "SuspendedScreen.cargo.json"
+    messages = [ROOT / "target" / "fmu" / f"SuspendedScreen{platform}.cargo.json" for platform in ("", ".win64")]
     copies = [tmp_path / "a.fmu", tmp_path / "b.fmu"]
     for copy in copies:
-        subprocess.run([sys.executable, "scripts/package_fmu.py", "SuspendedScreen", messages, copy], cwd=ROOT, check=True)
+        subprocess.run([sys.executable, "scripts/package_fmu.py", "SuspendedScreen", copy, *messages], cwd=ROOT, check=True)
     original = open(fmu_path, "rb").read()
     assert copies[0].read_bytes() == copies[1].read_bytes() == original

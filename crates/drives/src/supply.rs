@@ -187,9 +187,47 @@ impl Program {
         }
     }
 
+    /// The instants at which what the program applies changes: `t_on`, the end of the ramp,
+    /// `t_off` and the end of braking (infinity where there is none).
+    fn instants(&self) -> [f64; 4] {
+        let ramp_end = match self.start {
+            Start::Ramp { t_ramp, .. } => self.t_on + t_ramp,
+            Start::DirectOnLine => f64::INFINITY,
+        };
+        let brake_end = self.braking.map_or(f64::INFINITY, |b| self.t_off + b.duration);
+        [self.t_on, ramp_end, self.t_off, brake_end]
+    }
+
+    /// `t`, or the program's instant within `tolerance` of it. A co-simulation master's
+    /// communication point is a sum of steps that misses an instant in the last bits, below it
+    /// or above it; taken as the instant, the supply switches at the same communication point
+    /// under every master.
+    pub fn snap(&self, t: f64, tolerance: f64) -> f64 {
+        self.instants().into_iter().find(|s| (t - s).abs() <= tolerance).unwrap_or(t)
+    }
+
     /// The first switching instant after `t` (the input jumps there), or infinity.
     pub fn next_switch(&self, t: f64) -> f64 {
         let brake_end = self.braking.map_or(f64::INFINITY, |b| self.t_off + b.duration);
         [self.t_on, self.t_off, brake_end].into_iter().filter(|&s| s > t).fold(f64::INFINITY, f64::min)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_point_within_the_tolerance_of_an_instant_is_the_instant() {
+        let ramp = Start::Ramp { t_ramp: 2.0, boost: 0.05 };
+        let program = Program { t_on: 1.0, t_off: 15.0, start: ramp, braking: Some(DcBraking::default()) };
+        for instant in [1.0, 3.0, 15.0, 25.0] {
+            assert_eq!(program.snap(instant - 3e-12, 1e-9), instant);
+            assert_eq!(program.snap(instant + 3e-12, 1e-9), instant);
+            assert_eq!(program.snap(instant - 1e-6, 1e-9), instant - 1e-6);
+        }
+        // Snapped, the communication point below t_off already sees the supply off.
+        assert_eq!(program.phase(program.snap(15.0 - 3e-12, 1e-9)), Phase::Dc { u_dc: 40.0 });
+        assert!(matches!(program.phase(15.0 - 3e-12), Phase::Ac { .. }));
     }
 }

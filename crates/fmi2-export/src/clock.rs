@@ -7,6 +7,13 @@ use crate::bytes::{ReadError, Reader, Writer};
 /// importers compute their grid differently and disagree in the last bits.
 const RELATIVE_TOLERANCE: f64 = 1e-10;
 
+/// How far an importer's time may lie from `t` and still be the communication point `t`: the
+/// layer's test of the current time, and a model's for its own instants (a switching time that
+/// every importer must meet at the same communication point).
+pub fn communication_tolerance(t: f64) -> f64 {
+    RELATIVE_TOLERANCE * t.abs().max(1.0)
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Clock {
     /// Where the current run of equal steps began.
@@ -38,18 +45,14 @@ impl Clock {
         self.stop
     }
 
-    fn tolerance(t: f64) -> f64 {
-        RELATIVE_TOLERANCE * t.abs().max(1.0)
-    }
-
     /// Whether the importer's time `t` is the current time.
     pub fn is_now(&self, t: f64) -> bool {
-        (t - self.now()).abs() <= Self::tolerance(self.now())
+        (t - self.now()).abs() <= communication_tolerance(self.now())
     }
 
     /// Whether `t` lies beyond the stop time (within the tolerance).
     pub fn is_past_stop(&self, t: f64) -> bool {
-        self.stop.is_some_and(|stop| t > stop + Self::tolerance(stop))
+        self.stop.is_some_and(|stop| t > stop + communication_tolerance(stop))
     }
 
     /// The step of the current run, if `h` differs from it.

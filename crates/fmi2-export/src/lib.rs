@@ -21,6 +21,7 @@ mod status;
 mod variables;
 
 pub use bytes::{ReadError, Reader, Writer};
+pub use clock::communication_tolerance;
 pub use error::CallError;
 pub use logger::Category;
 pub use model::{Model, Unsupported};

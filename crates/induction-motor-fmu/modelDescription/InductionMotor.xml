@@ -125,14 +125,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
+      <Unknown index="2" dependencies="1"/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies="1"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
+      <Unknown index="2" dependencies="1 5 6 7 8 9 11 12 13 14 15 16 17 19 20 21"/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies="1 5 6 7 8 9 13 14 15"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

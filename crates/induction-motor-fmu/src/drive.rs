@@ -69,6 +69,14 @@ impl Drive {
         }
     }
 
+    /// The supply program.
+    pub fn program(&self) -> &Program {
+        match self {
+            Drive::Kloss { program, .. } => program,
+            Drive::Dq(motor) => motor.program(),
+        }
+    }
+
     /// Advances from `t` by `h` while the speed goes linearly from `omega_start` to `omega_end`.
     pub fn advance(&mut self, t: f64, h: f64, omega_start: f64, omega_end: f64) {
         if let Drive::Dq(motor) = self {

@@ -7,7 +7,7 @@ use crate::error::MotorError;
 use crate::params::{home, Home, Params};
 use crate::variables::{Var, DESCRIPTION};
 use drives::{Outputs, Sense};
-use fmi2_export::{Description, Model, Reader, Unsupported, Writer};
+use fmi2_export::{communication_tolerance, Description, Model, Reader, Unsupported, Writer};
 
 pub struct Motor {
     params: Params,
@@ -127,8 +127,12 @@ impl Model for Motor {
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), MotorError> {
         let (start, end) = (self.omega, self.omega + self.omega_rate * h);
-        self.drive.as_mut().ok_or(MotorError::NotInitialized)?.advance(t, h, start, end);
-        self.t = t + h;
+        let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
+        // A communication point that the layer takes for the current time, if it is that close
+        // to a supply instant, is the instant: every master switches at the same point.
+        let [from, to] = [t, t + h].map(|s| drive.program().snap(s, communication_tolerance(s)));
+        drive.advance(from, to - from, start, end);
+        self.t = to;
         Ok(())
     }
 

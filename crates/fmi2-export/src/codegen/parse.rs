@@ -21,8 +21,9 @@ pub struct ModelDescription {
     /// Enumeration types by name, with their item values.
     pub enumerations: BTreeMap<String, Vec<String>>,
     pub variables: Vec<ScalarVariable>,
-    pub outputs: Vec<String>,
-    pub initial_unknowns: Vec<String>,
+    /// The `Unknown` elements of ModelStructure/Outputs and /InitialUnknowns, their attributes.
+    pub outputs: Vec<Attributes>,
+    pub initial_unknowns: Vec<Attributes>,
 }
 
 fn attributes(e: &BytesStart) -> Result<Attributes, String> {
@@ -77,8 +78,8 @@ pub fn parse(xml: &str) -> Result<ModelDescription, String> {
                     return Err(format!("variable {name} has more than one type element"));
                 }
             }
-            ("Outputs", "Unknown") => md.outputs.push(attrs.get("index").cloned().unwrap_or_default()),
-            ("InitialUnknowns", "Unknown") => md.initial_unknowns.push(attrs.get("index").cloned().unwrap_or_default()),
+            ("Outputs", "Unknown") => md.outputs.push(attrs),
+            ("InitialUnknowns", "Unknown") => md.initial_unknowns.push(attrs),
             _ => {}
         }
         if !is_empty {

@@ -244,12 +244,67 @@ fn variable(md: &ModelDescription, sv: &ScalarVariable) -> Result<CheckedVariabl
     Ok(CheckedVariable { name, description, vr, kind, causality, settable, start, min, max, initial_unknown })
 }
 
-/// ModelStructure lists exactly `expected` (1-based indices, in order).
-fn structure(list: &str, listed: &[String], expected: &[usize], variables: &[CheckedVariable]) -> Result<(), String> {
+/// The values `dependenciesKind` may take (section 2.2.8).
+const DEPENDENCY_KINDS: &[&str] = &["dependent", "constant", "fixed", "tunable", "discrete"];
+
+/// What an unknown of one ModelStructure list may depend on.
+struct Knowns {
+    list: &'static str,
+    /// Their description in messages.
+    what: &'static str,
+    admits: fn(&CheckedVariable) -> bool,
+}
+
+/// The `dependencies` of one unknown: present (without it the unknown would depend on every
+/// known, and an importer sees algebraic loops that are not there), indices of admitted knowns
+/// in ascending order; `dependenciesKind`, if given, one valid kind per index.
+fn dependencies(knowns: &Knowns, unknown: &Attributes, of: &str, variables: &[CheckedVariable]) -> Result<(), String> {
+    let at = format!("ModelStructure/{}: variable {of}", knowns.list);
+    let listed = unknown.get("dependencies").ok_or_else(|| {
+        format!("{at} declares no dependencies: list the {} it depends on directly (\"\" for none)", knowns.what)
+    })?;
+    let tokens: Vec<&str> = listed.split_whitespace().collect();
+    if tokens.join(" ") != *listed {
+        return Err(format!("{at}: separate the dependencies by single spaces (some importers split on one)"));
+    }
+    let mut previous = 0;
+    for &token in &tokens {
+        let j = token.parse::<usize>().ok().filter(|j| (1..=variables.len()).contains(j));
+        let j = j.ok_or_else(|| format!("{at} depends on \"{token}\", which is no variable index"))?;
+        let known = &variables[j - 1];
+        if !(knowns.admits)(known) {
+            return Err(format!("{at} depends on {} (index {j}), which is not one of the {}", known.name, knowns.what));
+        }
+        if j <= previous {
+            return Err(format!("{at}: the dependencies must be ascending, each index once"));
+        }
+        previous = j;
+    }
+    if let Some(kinds) = unknown.get("dependenciesKind") {
+        let kinds: Vec<&str> = kinds.split_whitespace().collect();
+        if kinds.len() != tokens.len() || kinds.iter().any(|k| !DEPENDENCY_KINDS.contains(k)) {
+            return Err(format!("{at}: dependenciesKind needs one of {DEPENDENCY_KINDS:?} per dependency"));
+        }
+    }
+    Ok(())
+}
+
+/// ModelStructure lists exactly `expected` (1-based indices, in order), each with its
+/// dependencies.
+fn structure(
+    knowns: &Knowns,
+    listed: &[Attributes],
+    expected: &[usize],
+    variables: &[CheckedVariable],
+) -> Result<(), String> {
+    let list = knowns.list;
     let mut indices = Vec::new();
-    for index in listed {
+    for unknown in listed {
+        let index = unknown.get("index").map(String::as_str).unwrap_or_default();
         let i = index.parse::<usize>().ok().filter(|i| (1..=variables.len()).contains(i));
-        indices.push(i.ok_or_else(|| format!("ModelStructure/{list} lists index \"{index}\", which is no variable"))?);
+        let i = i.ok_or_else(|| format!("ModelStructure/{list} lists index \"{index}\", which is no variable"))?;
+        dependencies(knowns, unknown, &variables[i - 1].name, variables)?;
+        indices.push(i);
     }
     if let Some(i) = expected.iter().find(|i| !indices.contains(i)) {
         return Err(format!("variable {} (index {i}) is missing from ModelStructure/{list}", variables[i - 1].name));
@@ -265,6 +320,15 @@ fn structure(list: &str, listed: &[String], expected: &[usize], variables: &[Che
     }
     Ok(())
 }
+
+/// After initialization an output depends on inputs only (there are no continuous-time states
+/// in Co-Simulation); during initialization also on the parameters (section 2.2.8).
+const OUTPUTS: Knowns = Knowns { list: "Outputs", what: "inputs", admits: |v| v.causality == Causality::Input };
+const INITIAL_UNKNOWNS: Knowns = Knowns {
+    list: "InitialUnknowns",
+    what: "inputs and parameters",
+    admits: |v| matches!(v.causality, Causality::Input | Causality::Parameter),
+};
 
 pub fn check(md: &ModelDescription) -> Result<Checked, String> {
     if md.root.get("fmiVersion").map(String::as_str) != Some("2.0") {
@@ -284,7 +348,7 @@ pub fn check(md: &ModelDescription) -> Result<Checked, String> {
     let indices = |keep: fn(&CheckedVariable) -> bool| -> Vec<usize> {
         variables.iter().enumerate().filter(|(_, v)| keep(v)).map(|(i, _)| i + 1).collect()
     };
-    structure("Outputs", &md.outputs, &indices(|v| v.causality == Causality::Output), &variables)?;
-    structure("InitialUnknowns", &md.initial_unknowns, &indices(|v| v.initial_unknown), &variables)?;
+    structure(&OUTPUTS, &md.outputs, &indices(|v| v.causality == Causality::Output), &variables)?;
+    structure(&INITIAL_UNKNOWNS, &md.initial_unknowns, &indices(|v| v.initial_unknown), &variables)?;
     Ok(Checked { model_identifier, capabilities, variables })
 }

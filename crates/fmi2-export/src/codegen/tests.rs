@@ -20,8 +20,8 @@ const VALID: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
     <ScalarVariable name="mode" valueReference="4" causality="parameter" variability="tunable"><Enumeration declaredType="Mode" start="3"/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
-    <Outputs><Unknown index="2"/></Outputs>
-    <InitialUnknowns><Unknown index="2"/></InitialUnknowns>
+    <Outputs><Unknown index="2" dependencies="1"/></Outputs>
+    <InitialUnknowns><Unknown index="2" dependencies="1 3"/></InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
 "#;
@@ -62,15 +62,12 @@ fn inconsistencies_name_their_variable() {
         ),
         (VALID.replace("<Real start=\"2\"/>", "<Real/>"), "variable k needs a start value"),
         (
-            VALID.replace("<Outputs><Unknown index=\"2\"/></Outputs>", "<Outputs/>"),
+            VALID.replace("<Outputs><Unknown index=\"2\" dependencies=\"1\"/></Outputs>", "<Outputs/>"),
             "variable y (index 2) is missing from ModelStructure/Outputs",
         ),
+        (VALID.replace("<Outputs>", "<Outputs><Unknown index=\"3\" dependencies=\"\"/>"), "lists variable k (index 3)"),
         (
-            VALID.replace("<Outputs><Unknown index=\"2\"/>", "<Outputs><Unknown index=\"2\"/><Unknown index=\"3\"/>"),
-            "lists variable k (index 3)",
-        ),
-        (
-            VALID.replace("<Unknown index=\"2\"/></Outputs>", "<Unknown index=\"7\"/></Outputs>"),
+            VALID.replace("index=\"2\" dependencies=\"1\"/></Outputs>", "index=\"7\"/></Outputs>"),
             "lists index \"7\", which is no variable",
         ),
         (VALID.replace("name=\"k\"", "name=\"u\""), "variable u is declared twice"),
@@ -81,6 +78,21 @@ fn inconsistencies_name_their_variable() {
         (
             VALID.replace("variability=\"fixed\"", "variability=\"continuous\""),
             "variable k: causality Parameter with variability \"continuous\"",
+        ),
+        (
+            VALID.replace(" dependencies=\"1\"/></Outputs>", "/></Outputs>"),
+            "ModelStructure/Outputs: variable y declares no dependencies",
+        ),
+        (
+            VALID.replace("dependencies=\"1\"/></Outputs>", "dependencies=\"3\"/></Outputs>"),
+            "ModelStructure/Outputs: variable y depends on k (index 3), which is not one of the inputs",
+        ),
+        (VALID.replace("dependencies=\"1 3\"", "dependencies=\"3 1\""), "must be ascending"),
+        (VALID.replace("dependencies=\"1 3\"", "dependencies=\"1  3\""), "by single spaces"),
+        (VALID.replace("dependencies=\"1 3\"", "dependencies=\"1 9\""), "depends on \"9\", which is no variable index"),
+        (
+            VALID.replace("dependencies=\"1 3\"", "dependencies=\"1 3\" dependenciesKind=\"dependent\""),
+            "ModelStructure/InitialUnknowns: variable y: dependenciesKind needs one of",
         ),
         (VALID.replace("guid=\"@GUID@\"", "guid=\"{1}\""), "the guid attribute must be"),
         (VALID.replace("<Category name=\"logCalls\"/>", ""), "LogCategories declares"),
@@ -93,4 +105,11 @@ fn inconsistencies_name_their_variable() {
         let error = error_of(&xml);
         assert!(error.contains(expected), "expected {expected:?} in {error:?}");
     }
+}
+
+#[test]
+fn dependencies_may_carry_their_kinds() {
+    let xml = VALID.replace("dependencies=\"1 3\"", "dependencies=\"1 3\" dependenciesKind=\"dependent fixed\"");
+    assert!(generate_from(&xml, "test.xml").is_ok());
+    assert!(generate_from(&VALID.replace("dependencies=\"1\"", "dependencies=\"\""), "test.xml").is_ok());
 }
