@@ -3,16 +3,17 @@
 //! `fmi2CallbackLogger` is C-variadic, which stable Rust cannot define. The FMU under test
 //! passes its message as the one argument of the format "%s", so the callback here takes that
 //! argument as a sixth fixed parameter: on x86-64 System V a variadic caller fills the same
-//! registers for these six pointer-class arguments. The recorded format lets tests check that
-//! messages travel as data.
+//! registers for these six pointer-class arguments, and under the Windows x64 convention it
+//! passes them where a fixed-argument caller does (four registers, then the stack). The
+//! recorded format lets tests check that messages travel as data.
 
 use super::api::{LoggerFn, Status, Str};
 use std::ffi::{c_void, CStr};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::Mutex;
 
-#[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
-compile_error!("the test logger relies on the x86-64 System V calling convention");
+#[cfg(not(all(target_arch = "x86_64", any(target_os = "linux", target_os = "windows"))))]
+compile_error!("the test logger relies on the x86-64 System V or Windows x64 calling convention");
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Message {

@@ -75,6 +75,14 @@ impl Fmu {
         Instance::new(self, name, &self.guid(), true).expect("instantiation succeeds")
     }
 
+    /// A run of 1 s in steps of 1 ms with the subject's first moving input value held: all Real
+    /// outputs after each step, the same on every platform (`tests/fmi_platforms.rs`).
+    pub fn trajectory(&self, subject: &Subject) -> Vec<Vec<f64>> {
+        let i = self.initialized("trajectory");
+        assert_eq!(i.set_real(&[self.vr(subject.input)], &[subject.input_value(0)]), OK);
+        i.run(0.0, 1e-3, 1000, &self.outputs())
+    }
+
     /// A new instance initialized with the start values, in step-complete state.
     pub fn initialized(&self, name: &str) -> Instance<'_> {
         let i = self.instantiate(name);

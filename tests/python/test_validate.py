@@ -37,3 +37,10 @@ def test_packaging_is_reproducible(fmu_path, tmp_path):
         subprocess.run([sys.executable, "scripts/package_fmu.py", "SuspendedScreen", copy, *messages], cwd=ROOT, check=True)
     original = open(fmu_path, "rb").read()
     assert copies[0].read_bytes() == copies[1].read_bytes() == original
+
+
+def test_the_version_has_its_changelog_entry(fmu_path):
+    changelog = (ROOT / "CHANGELOG.md").read_text()
+    for path in (fmu_path, ROOT / "target" / "fmu" / "InductionMotor.fmu"):
+        version = read_model_description(str(path)).version
+        assert f"\n## {version}\n" in changelog, f"{path}: version {version} has no section in CHANGELOG.md"

@@ -9,7 +9,7 @@
   modelName="InductionMotor"
   guid="@GUID@"
   description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the fifth-order dq model, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
-  version="0.1.0"
+  version="0.2.0"
   generationTool="induction-motor-fmu build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">

@@ -1,0 +1,82 @@
+"""The SSP of the coupled pair (target/fmu/ScreenDrive.ssp, written by scripts/write_ssp.py)
+through fmpy.ssp: it passes the SSP 1.0 schemas, declares the pair, the connections both ways,
+the default experiment and the paper's ten cases as the main job's start values; simulated over
+12 s at 1 ms under its bound parameter set, it gives the steady speed, the steady amplitudes
+and the start-up maxima of the project's fmpy master (scripts/master.py) within 0.5 %."""
+
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+
+import numpy as np
+import pytest
+from conftest import ROOT
+from fmpy.ssp.simulation import simulate_ssp
+from fmpy.ssp.ssd import read_ssd, read_ssv
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import main as main_job  # noqa: E402
+from measure import amplitude_per_revolution  # noqa: E402
+
+SSP = ROOT / "target" / "fmu" / "ScreenDrive.ssp"
+STOP, STEP, WINDOW = 12.0, 1e-3, 2.0
+QUANTITIES = ["x", "y", "alpha", "phi", "omega"]
+
+
+@pytest.fixture(scope="module")
+def ssp():
+    assert SSP.exists(), f"{SSP} is missing: run scripts/build-fmus first"
+    return str(SSP)
+
+
+def start_values(case, stop=None):
+    return main_job.scenario(main_job.parse(["--scenario", case] + (["--stop", str(stop)] if stop else [])))
+
+
+def measures(t, columns):
+    """Steady speed and amplitudes over the last 2 s, start-up maxima |q - q(0)| over the run."""
+    steady = t >= t[-1] - WINDOW - 1e-9
+    phi = columns["phi"][steady]
+    result = {"omega": float(np.mean(columns["omega"][steady]))}
+    for q in ("x", "y"):
+        result[f"A_{q}"] = amplitude_per_revolution(t[steady], phi, columns[q][steady])
+    for q in ("x", "y", "alpha"):
+        result[f"{q}_start_up"] = float(np.abs(columns[q] - columns[q][0]).max())
+    return result
+
+
+def test_the_ssp_declares_the_pair_its_experiment_and_the_papers_cases(ssp):
+    ssd = read_ssd(ssp)  # validated against the SSP 1.0 schema
+    assert [e.name for e in ssd.system.elements] == ["screen", "motor"]
+    links = {(c.startElement, c.startConnector, c.endElement, c.endConnector) for c in ssd.system.connections}
+    assert {("motor", "M", "screen", "M"), ("screen", "omega", "motor", "omega")} <= links
+    for element in ssd.system.elements:
+        inputs = [c.name for c in element.connectors if c.kind == "input"]
+        assert all((element.name, i) in {(l[2], l[3]) for l in links} for i in inputs), "every input is connected"
+    with zipfile.ZipFile(ssp) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+        names = z.namelist()
+    experiment = root.find("{http://ssp-standard.org/SSP1/SystemStructureDescription}DefaultExperiment")
+    assert float(experiment.get("startTime")) == 0.0 and float(experiment.get("stopTime")) > 15.0
+    assert {"resources/SuspendedScreen.fmu", "resources/InductionMotor.fmu"} <= set(names)
+    for m_n, feed in main_job.PAPER_CASES:
+        case = f"paper-{m_n:g}-{feed:g}"
+        parameters = read_ssv(ssp, resource=f"resources/{case}.ssv").parameters
+        start = start_values(case)
+        expected = {f"{c}.{k}": v for c in ("screen", "motor") for k, v in start[c].items()}
+        assert {p.name: type(expected[p.name])(p.value) for p in parameters} == expected, case
+
+
+def test_fmpy_ssp_gives_the_results_of_the_fmpy_master(ssp):
+    binding = read_ssd(ssp).system.parameterBindings[0]
+    case = binding.source.removeprefix("resources/").removesuffix(".ssv")
+    # fmpy.ssp steps while its summed time is below the stop time: half a step short of 12 s
+    # stops it at 12 s, where the sum is a few rounding errors short.
+    result = simulate_ssp(ssp, stop_time=STOP - STEP / 2, step_size=STEP, parameter_set=binding.parameterValues[0])
+    # fmpy.ssp labels the outputs after a step with the step's start time.
+    ssp_measures = measures(result["time"] + STEP, {q: result[f"screen.{q}"] for q in QUANTITIES})
+    record = main_job.cosimulate(start_values(case, STOP), STEP)
+    master_measures = measures(record.column("t"), {q: record.column(q) for q in QUANTITIES})
+    assert result["time"][-1] + STEP == pytest.approx(STOP) and record.column("t")[-1] == pytest.approx(STOP)
+    for quantity, value in master_measures.items():
+        assert ssp_measures[quantity] == pytest.approx(value, rel=0.005), (quantity, ssp_measures, master_measures)
