@@ -19,7 +19,7 @@ fn root() -> PathBuf {
 
 /// `Fmu::trajectory` of `model` through its DLL under Wine.
 fn under_wine(model: &str) -> Vec<Vec<f64>> {
-    let exe = root().join("target/x86_64-pc-windows-gnu/release/examples/fmu_trajectory.exe");
+    let exe = root().join("target/x86_64-pc-windows-gnu/debug/examples/fmu_trajectory.exe");
     assert!(exe.exists(), "{} is missing: run scripts/wine-tests first", exe.display());
     let wine =
         ["wine64", "/usr/lib/wine/wine64"].into_iter().find(|w| Command::new(w).arg("--version").output().is_ok());
