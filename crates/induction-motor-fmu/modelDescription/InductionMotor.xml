@@ -9,7 +9,7 @@
   modelName="InductionMotor"
   guid="@GUID@"
   description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the dq model with a single-cage or a double-cage rotor, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
-  version="0.1.0"
+  version="0.2.0"
   generationTool="induction-motor-fmu build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -149,14 +149,14 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
+      <Unknown index="2" dependencies="1"/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies="1"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="2"/>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
+      <Unknown index="2" dependencies="1 5 6 7 8 9 11 12 13 14 15 16 17 19 20 21"/>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies="1 5 6 7 8 9 13 14 15"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
