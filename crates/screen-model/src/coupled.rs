@@ -63,14 +63,15 @@ impl Hybrid<NC, NG> for Coupled<'_> {
         modes: &mut Modes,
         dy: &mut [f64; NC],
         g: &mut [f64; NG],
-    ) -> Result<(), Failure> {
+        known: Option<&[f64; NG]>,
+    ) -> Result<u64, Failure> {
         let (mut screen, psi) = Self::split(y);
         let mut d = [0.0; N];
-        resolve(self.model, t, &mut screen, modes, &self.load(&psi), &mut d, g)
+        let resolved = resolve(self.model, t, &mut screen, modes, &self.load(&psi), &mut d, g, known)
             .map_err(|e| Failure::Inconsistent { t: e.t })?;
         y[..N].copy_from_slice(&screen);
         self.eval(t, y, modes, dy, g);
-        Ok(())
+        Ok(resolved.evaluations + 1)
     }
 
     fn switching_of_state(&self, _: f64, y: &[f64; NC], modes: &Modes, g: &mut [f64; NG]) {

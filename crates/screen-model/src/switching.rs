@@ -168,8 +168,17 @@ pub struct Inconsistent {
 /// Switching rounds tried at one instant before giving up.
 const MAX_ROUNDS: usize = 64;
 
+/// What [`resolve`] found: the forces under the consistent modes and the right-hand sides it
+/// evaluated.
+pub struct Resolved {
+    pub forces: Forces,
+    pub evaluations: u64,
+}
+
 /// Switches modes until every switching function is positive at `y`; leaves `dy` and `g`
-/// evaluated under the final modes.
+/// evaluated under the final modes. `known`: switching functions already evaluated at `y`
+/// (a located event's), whose violated modes are switched before the first evaluation.
+#[allow(clippy::too_many_arguments)]
 pub fn resolve(
     m: &Model,
     t: f64,
@@ -178,11 +187,15 @@ pub fn resolve(
     load: &Load,
     dy: &mut State,
     g: &mut [f64; NG],
-) -> Result<Forces, Inconsistent> {
-    for _ in 0..MAX_ROUNDS {
+    known: Option<&[f64; NG]>,
+) -> Result<Resolved, Inconsistent> {
+    if let Some(known) = known {
+        switch_violated(m, y, modes, known);
+    }
+    for round in 1..=MAX_ROUNDS {
         let forces = evaluate(m, y, Law::Modal(modes), load, dy, g);
         if !switch_violated(m, y, modes, g) {
-            return Ok(forces);
+            return Ok(Resolved { forces, evaluations: round as u64 });
         }
     }
     Err(Inconsistent { t })

@@ -82,13 +82,16 @@ impl<E: Excitation> Hybrid<N, NG> for ScreenSystem<'_, E> {
         modes: &mut Modes,
         dy: &mut State,
         g: &mut [f64; NG],
-    ) -> Result<(), Failure> {
+        known: Option<&[f64; NG]>,
+    ) -> Result<u64, Failure> {
         if self.literal {
             self.eval(t, y, modes, dy, g);
-            return Ok(());
+            return Ok(1);
         }
         let load = self.excitation.load(t, y);
-        resolve(self.model, t, y, modes, &load, dy, g).map(|_| ()).map_err(|e| Failure::Inconsistent { t: e.t })
+        resolve(self.model, t, y, modes, &load, dy, g, known)
+            .map(|r| r.evaluations)
+            .map_err(|e| Failure::Inconsistent { t: e.t })
     }
 
     fn switching_of_state(&self, _: f64, y: &State, modes: &Modes, g: &mut [f64; NG]) {

@@ -105,7 +105,7 @@ fn feed_above_the_angle_of_friction_slides() {
         let mut y = *sim.state();
         let mut modes = Modes::rest();
         let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
-        let forces = resolve(&model, 0.0, &mut y, &mut modes, &Load::default(), &mut dy, &mut g).unwrap();
+        let forces = resolve(&model, 0.0, &mut y, &mut modes, &Load::default(), &mut dy, &mut g, None).unwrap().forces;
         assert_eq!(modes.friction[0], Friction::SlipPositive, "mu {mu}: modes {:?}", modes.friction);
         let m_f = p.feed_ratio * p.m_o;
         let law = p.g * p.beta.sin() - mu * forces.sieve_normal / m_f;

@@ -81,8 +81,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         modes: &mut S::Modes,
         t_end: f64,
     ) -> Result<(), Failure> {
-        sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
-        self.stats.rhs_evals += 1;
+        self.stats.rhs_evals += sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0], None)?;
         while *t < t_end {
             let remaining = t_end - *t;
             // A remainder of a few ulps (a master's jittery grid) is no step: land on the end.
@@ -113,9 +112,12 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
                 if let Some(te) = self.locate(sys, *t, h, modes, index) {
                     *t = te;
                     y.copy_from_slice(&self.probe);
-                    sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
+                    // The probe's switching functions are those of this state: the modes they end
+                    // switch at once (with the step's end, g[6], they are those of a full
+                    // evaluation).
+                    let known = self.probe_g;
+                    self.stats.rhs_evals += sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0], Some(&known))?;
                     self.stats.events += 1;
-                    self.stats.rhs_evals += 1;
                     self.h = h;
                     continue;
                 }
@@ -168,7 +170,8 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
     }
 
     /// Finds the earliest instant in the accepted step `[t, t + h]` where a switching function
-    /// is not positive; leaves the state there in `probe`. `None`: the stages' signs were a
+    /// is not positive; leaves the state there in `probe`, its switching functions in `probe_g`.
+    /// `None`: the stages' signs were a
     /// false alarm and the dense output crosses nowhere.
     ///
     /// Where the stages flag only functions of the state alone (gaps, rates), the probes
@@ -231,7 +234,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
                 side = 1;
             }
         }
-        self.probe = at_b;
+        (self.probe, self.probe_g) = (at_b, gb);
         Some(t + tb * h)
     }
 

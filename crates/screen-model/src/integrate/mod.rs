@@ -17,8 +17,9 @@ pub trait Hybrid<const N: usize, const G: usize> {
     fn eval(&self, t: f64, y: &[f64; N], modes: &Self::Modes, dy: &mut [f64; N], g: &mut [f64; G]);
 
     /// Switches modes until they are consistent at `(t, y)`; leaves `dy` and `g` evaluated
-    /// under the final modes. A switch may set a relative rate that is within the switching
-    /// hysteresis to zero.
+    /// under the final modes and returns the number of evaluations. A switch may set a relative
+    /// rate that is within the switching hysteresis to zero. `known`: switching functions
+    /// already evaluated at `y`, whose violated modes are switched first.
     fn resolve(
         &self,
         t: f64,
@@ -26,7 +27,8 @@ pub trait Hybrid<const N: usize, const G: usize> {
         modes: &mut Self::Modes,
         dy: &mut [f64; N],
         g: &mut [f64; G],
-    ) -> Result<(), Failure>;
+        known: Option<&[f64; G]>,
+    ) -> Result<u64, Failure>;
 
     /// The switching functions that the state alone determines, at `(t, y)`, written into `g`;
     /// those bounded by forces (which need [`Hybrid::eval`]) are left as they are.

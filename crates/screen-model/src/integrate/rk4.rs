@@ -28,8 +28,7 @@ impl<const N: usize, const G: usize> Rk4<N, G> {
         modes: &mut S::Modes,
         t_end: f64,
     ) -> Result<(), Failure> {
-        sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g)?;
-        self.stats.rhs_evals += 1;
+        self.stats.rhs_evals += sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g, None)?;
         while *t < t_end {
             let mut h = self.step.min(t_end - *t);
             if t_end - (*t + h) <= 1e-9 * h {
@@ -53,9 +52,8 @@ impl<const N: usize, const G: usize> Rk4<N, G> {
                 return Err(Failure::NotFinite { t: *t });
             }
             if first_hit(&self.g) {
-                sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g)?;
+                self.stats.rhs_evals += sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g, None)?;
                 self.stats.events += 1;
-                self.stats.rhs_evals += 1;
             }
         }
         Ok(())
