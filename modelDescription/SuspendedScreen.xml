@@ -17,7 +17,7 @@
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="1"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
@@ -290,6 +290,45 @@
     <ScalarVariable name="literal_friction" valueReference="204" causality="parameter" variability="fixed" description="true: the paper's literal Coulomb law with sgn(0) = 0 (cannot stick; for comparison); false: stick-slip friction">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="t_since" valueReference="205" causality="parameter" variability="fixed" description="from when x_max_since, y_max_since and alpha_max_since count (e.g. the switch-off)">
+      <Real unit="s" start="0" min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_x" valueReference="60" causality="output" variability="continuous" initial="calculated" description="A_x: amplitude along the riddle, the median of the per-revolution amplitudes (half the peak-to-peak of x after subtracting the chord through its values at the revolution's start and end) over the complete vibrator revolutions that start in the last 2 s (sampled every 0.25 ms from the integrator's dense output, so independent of the communication step; 0 before one completes)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_y" valueReference="61" causality="output" variability="continuous" initial="calculated" description="A_y: amplitude normal to the riddle, as A_x for y over the complete vibrator revolutions that start in the last 2 s (sampled every 0.25 ms from the integrator's dense output, so independent of the communication step; 0 before one completes)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_x_rev" valueReference="62" causality="output" variability="continuous" initial="calculated" description="amplitude of x over the last complete vibrator revolution (chord-detrended half peak-to-peak, as A_x)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="A_y_rev" valueReference="63" causality="output" variability="continuous" initial="calculated" description="amplitude of y over the last complete vibrator revolution (chord-detrended half peak-to-peak, as A_y)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_mean" valueReference="64" causality="output" variability="continuous" initial="calculated" description="mean speed of the vibrator over the last 2 s (from t = 0 before 2 s)">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="v_transport_mean" valueReference="65" causality="output" variability="continuous" initial="calculated" description="mean transport velocity over the last 2 s: the mean over the four layers of their displacement along the riddle in that time over 2 s, positive down the slope (from t = 0 before 2 s)">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_max" valueReference="66" causality="output" variability="continuous" initial="calculated" description="largest |x - x0| since the start, x0 at the rest state (sampled every 0.25 ms)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_max" valueReference="67" causality="output" variability="continuous" initial="calculated" description="largest |y - y0| since the start, y0 at the rest state (sampled every 0.25 ms)">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_max" valueReference="68" causality="output" variability="continuous" initial="calculated" description="largest |alpha - alpha0| since the start, alpha0 at the rest state (sampled every 0.25 ms)">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_max_since" valueReference="69" causality="output" variability="continuous" initial="calculated" description="largest |x - x0| since t_since">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_max_since" valueReference="70" causality="output" variability="continuous" initial="calculated" description="largest |y - y0| since t_since">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_max_since" valueReference="71" causality="output" variability="continuous" initial="calculated" description="largest |alpha - alpha0| since t_since">
+      <Real unit="rad"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -337,6 +376,18 @@
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="4" dependencies="47 49 52 53 54 55 56 57 58 62 69 70"/>
@@ -382,6 +433,18 @@
       <Unknown index="44" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
       <Unknown index="45" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
       <Unknown index="46" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70"/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,6 +2,7 @@
 //! a variable added to the XML without a home here does not compile.
 
 use crate::variables::Var;
+use screen_model::measure::running::Measured;
 use screen_model::{Inputs, Outputs, Params, Settings};
 
 pub enum Home {
@@ -13,6 +14,8 @@ pub enum Home {
         rate: fn(&mut Inputs) -> &mut f64,
     },
     Output(fn(&Outputs) -> f64),
+    /// A running measure (step-independent, sampled inside the simulator).
+    Measure(fn(&Measured) -> f64),
     /// `Settings::method`, an Integer enumeration.
     Method,
     /// `Settings::friction`, a Boolean.
@@ -97,5 +100,18 @@ pub fn home(var: Var) -> Home {
         Var::max_step => Setting(|s| &mut s.max_step),
         Var::rk4_step => Setting(|s| &mut s.rk4_step),
         Var::literal_friction => LiteralFriction,
+        Var::t_since => Setting(|s| &mut s.t_since),
+        Var::A_x => Measure(|m| m.a_x),
+        Var::A_y => Measure(|m| m.a_y),
+        Var::A_x_rev => Measure(|m| m.a_x_revolution),
+        Var::A_y_rev => Measure(|m| m.a_y_revolution),
+        Var::omega_mean => Measure(|m| m.omega),
+        Var::v_transport_mean => Measure(|m| m.v_transport),
+        Var::x_max => Measure(|m| m.max[0]),
+        Var::y_max => Measure(|m| m.max[1]),
+        Var::alpha_max => Measure(|m| m.max[2]),
+        Var::x_max_since => Measure(|m| m.max_since[0]),
+        Var::y_max_since => Measure(|m| m.max_since[1]),
+        Var::alpha_max_since => Measure(|m| m.max_since[2]),
     }
 }

@@ -6,6 +6,7 @@ use crate::error::ScreenError;
 use crate::homes::{home, Home};
 use crate::variables::{Var, DESCRIPTION};
 use fmi2_export::{Description, Model, Reader, Unsupported, Writer};
+use screen_model::measure::running::Measured;
 use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator};
 
 /// The values of the variables that are not outputs.
@@ -22,6 +23,8 @@ pub struct Screen {
     simulator: Option<Simulator>,
     /// The outputs of the simulator's current state, computed when first read.
     outputs: Option<Outputs>,
+    /// The running measures at the simulator's current time, read when first asked for.
+    measured: Option<Measured>,
 }
 
 /// The `integrator` enumeration of the modelDescription.
@@ -69,10 +72,19 @@ impl Screen {
         Ok(*self.outputs.insert(outputs))
     }
 
+    fn measured(&mut self) -> Result<Measured, ScreenError> {
+        if let Some(measured) = self.measured {
+            return Ok(measured);
+        }
+        let measured = self.simulator()?.measures();
+        Ok(*self.measured.insert(measured))
+    }
+
     /// A parameter or setting changed: the simulator must be built anew.
     fn invalidate(&mut self) {
         self.simulator = None;
         self.outputs = None;
+        self.measured = None;
     }
 
     fn no_value(var: Var, kind: &'static str) -> ScreenError {
@@ -86,7 +98,7 @@ impl Model for Screen {
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
     fn new() -> Self {
-        Screen { values: Values::default(), simulator: None, outputs: None }
+        Screen { values: Values::default(), simulator: None, outputs: None, measured: None }
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, ScreenError> {
@@ -96,6 +108,7 @@ impl Model for Screen {
             Home::Setting(field) => Ok(*field(&mut v.settings)),
             Home::Input { value, .. } => Ok(*value(&mut v.inputs)),
             Home::Output(field) => self.outputs().map(|o| field(&o)),
+            Home::Measure(field) => self.measured().map(|m| field(&m)),
             Home::Method | Home::LiteralFriction => Err(Self::no_value(var, "Real")),
         }
     }
@@ -110,7 +123,9 @@ impl Model for Screen {
                 self.outputs = None;
                 return Ok(());
             }
-            Home::Output(_) | Home::Method | Home::LiteralFriction => return Err(Self::no_value(var, "settable Real")),
+            Home::Output(_) | Home::Measure(_) | Home::Method | Home::LiteralFriction => {
+                return Err(Self::no_value(var, "settable Real"))
+            }
         }
         self.invalidate();
         Ok(())
@@ -158,6 +173,19 @@ impl Model for Screen {
         Ok(())
     }
 
+    /// The rates of the coordinates: the states' own derivatives at the current time.
+    fn get_real_output_derivative(&mut self, var: Var, _order: i32) -> Result<f64, ScreenError> {
+        let o = self.outputs()?;
+        match var {
+            Var::x => Ok(o.x_dot),
+            Var::y => Ok(o.y_dot),
+            Var::alpha => Ok(o.alpha_dot),
+            Var::phi => Ok(o.omega),
+            Var::omega => Ok(o.omega_dot),
+            _ => Err(Self::no_value(var, "output derivative")),
+        }
+    }
+
     fn exit_initialization_mode(&mut self) -> Result<(), ScreenError> {
         self.simulator().map(|_| ())
     }
@@ -165,7 +193,16 @@ impl Model for Screen {
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ScreenError> {
         let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
         simulator.step(h, &self.values.inputs)?;
+        // Interpolated inputs go on along their rates until set again (within their ranges).
+        let inputs = &mut self.values.inputs;
+        for variable in DESCRIPTION.variables {
+            if let Home::Input { value, rate } = home(variable.var) {
+                let x = *value(inputs) + h * *rate(inputs);
+                *value(inputs) = x.clamp(variable.min, variable.max);
+            }
+        }
         self.outputs = None;
+        self.measured = None;
         Ok(())
     }
 
@@ -184,7 +221,7 @@ impl Model for Screen {
                 }
                 Home::Method => w.u32(method_code(v.settings.method) as u32),
                 Home::LiteralFriction => w.bool(v.settings.friction == FrictionLaw::Literal),
-                Home::Output(_) => {}
+                Home::Output(_) | Home::Measure(_) => {}
             }
         }
         w.bool(self.simulator.is_some());
@@ -213,7 +250,7 @@ impl Model for Screen {
                 }
                 Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
                 Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),
-                Home::Output(_) => {}
+                Home::Output(_) | Home::Measure(_) => {}
             }
         }
         let snapshot = if r.bool()? { Some(r.bytes()?) } else { None };
@@ -230,6 +267,7 @@ impl Model for Screen {
         }
         self.values = v;
         self.outputs = None;
+        self.measured = None;
         Ok(())
     }
 }

@@ -92,7 +92,7 @@ fn table() -> Vec<(&'static str, &'static [State], Status, Call)> {
         ("fmi2SetRealInputDerivatives", SETTABLE, OK, |i| unsafe {
             (i.api().fmi2SetRealInputDerivatives)(i.c, &i.fmu.vr(subject(i).input), 1, &1, &0.5)
         }),
-        ("fmi2GetRealOutputDerivatives", &[StepComplete, Terminated, Error], ERROR, |i| unsafe {
+        ("fmi2GetRealOutputDerivatives", &[StepComplete, Terminated, Error], OK, |i| unsafe {
             (i.api().fmi2GetRealOutputDerivatives)(i.c, &i.fmu.vr(subject(i).output), 1, &1, &mut 0.0)
         }),
         ("fmi2DoStep", &[StepComplete], OK, |i| i.do_step(1e-3, 1e-3)),

@@ -213,9 +213,9 @@ impl Case<'_> {
                 self.call("fmi2GetDirectionalDerivative", GETTABLE, Expect::Is(ERROR), s)?;
             }
             16 => {
-                // SAFETY: no array is read: output derivatives are not provided.
+                // SAFETY: no array is read: none of its zero elements.
                 let s = unsafe { f::fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()) };
-                self.call("fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES, Expect::Is(ERROR), s)?;
+                self.call("fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES, Expect::Is(OK), s)?;
             }
             17 => self.input_derivative(input)?,
             18..=20 => self.do_step(input, false)?,

@@ -145,6 +145,20 @@ impl<C: Circuit<N>, const N: usize> Dq<C, N> {
         1.5 * self.machine.pole_pairs() * (x[PSI_S_ALPHA] * i[PSI_S_BETA] - x[PSI_S_BETA] * i[PSI_S_ALPHA])
     }
 
+    /// `dM/dt` of the present state at time `t` and shaft speed `omega`, from the state's
+    /// derivatives (the currents are linear in the fluxes), N·m/s; 0 with the stator open.
+    pub fn moment_rate(&self, t: f64, omega: f64) -> f64 {
+        if self.stator_voltage(self.program.phase(t)).is_none() {
+            return 0.0;
+        }
+        let mut rate = [0.0; N];
+        self.derivatives(t, &self.psi, omega, &mut rate);
+        let (x, dx) = (&self.psi, &rate);
+        let (i, di) = (self.currents(x), self.currents(dx));
+        let (a, b) = (PSI_S_ALPHA, PSI_S_BETA);
+        1.5 * self.machine.pole_pairs() * (dx[a] * i[b] + x[a] * di[b] - dx[b] * i[a] - x[b] * di[a])
+    }
+
     /// Moment, current and electrical power of the present state at time `t`.
     pub fn outputs(&self, t: f64) -> Outputs {
         let Some(v) = self.stator_voltage(self.program.phase(t)) else {

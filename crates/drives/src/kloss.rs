@@ -8,6 +8,12 @@ pub fn kloss_moment(s: f64, m_k: f64, s_k: f64) -> f64 {
     2.0 * m_k * s * s_k / (s * s + s_k * s_k)
 }
 
+/// `dM/ds = 2·M_k·s_k·(s_k² − s²)/(s² + s_k²)²`: the slope of [`kloss_moment`], N·m.
+pub fn kloss_slope(s: f64, m_k: f64, s_k: f64) -> f64 {
+    let d = s * s + s_k * s_k;
+    2.0 * m_k * s_k * (s_k * s_k - s * s) / (d * d)
+}
+
 /// The Kloss drive: magnitudes and a sense, so that a sign mismatch cannot be expressed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Kloss {
@@ -78,6 +84,20 @@ impl Kloss {
             Phase::Dc { .. } => self.brake.moment(omega),
         }
     }
+
+    /// `dM/dt` of [`moment_in`](Self::moment_in) while the speed changes at `omega_rate`
+    /// (rad/s²) and the frequency ratio of the phase at `ratio_rate` (1/s, on a V/f ramp), N·m/s.
+    pub fn moment_rate_in(&self, phase: Phase, ratio_rate: f64, omega: f64, omega_rate: f64) -> f64 {
+        match phase {
+            Phase::Off => 0.0,
+            Phase::Ac { ratio, .. } => {
+                let w_s = self.synchronous_speed();
+                let slope = kloss_slope((ratio * w_s - omega) / w_s, self.sense.sign() * self.m_k, self.s_k);
+                slope * (ratio_rate * w_s - omega_rate) / w_s
+            }
+            Phase::Dc { .. } => self.brake.slope(omega) * omega_rate,
+        }
+    }
 }
 
 #[cfg(test)]
@@ -139,6 +159,24 @@ mod tests {
         assert!(k.moment_in(dc, -80.0) > 0.0 && k.moment_in(dc, 80.0) < 0.0);
         assert_eq!(k.moment_in(dc, 0.0), 0.0);
         assert_eq!(k.moment_in(Phase::Off, -80.0), 0.0);
+    }
+
+    #[test]
+    fn the_moment_rate_is_the_chain_rule_of_the_curve() {
+        let k = Kloss::default();
+        let (omega_rate, ratio_rate, dt) = (-40.0, 0.25, 1e-6);
+        let on = |r| Phase::Ac { ratio: r, amplitude: r, electrical_time: 0.0 };
+        for (omega, ratio) in [(0.0, 1.0), (-60.0, 1.0), (-80.0, 0.6), (-103.0, 1.0), (-104.72, 1.0)] {
+            let rate = k.moment_rate_in(on(ratio), ratio_rate, omega, omega_rate);
+            let ahead = k.moment_in(on(ratio + ratio_rate * dt), omega + omega_rate * dt);
+            let behind = k.moment_in(on(ratio - ratio_rate * dt), omega - omega_rate * dt);
+            let central = (ahead - behind) / (2.0 * dt);
+            assert!((rate - central).abs() < 1e-5 * central.abs().max(1.0), "omega {omega}: {rate} against {central}");
+        }
+        let dc = Phase::Dc { u_dc: 40.0 };
+        let central = (k.moment_in(dc, -5.0 + 1e-6) - k.moment_in(dc, -5.0 - 1e-6)) / 2e-6;
+        assert!((k.moment_rate_in(dc, 0.0, -5.0, 1.0) - central).abs() < 1e-5 * central.abs());
+        assert_eq!(k.moment_rate_in(Phase::Off, 0.0, -5.0, 1.0), 0.0);
     }
 
     #[test]

@@ -14,7 +14,7 @@ pub mod supply;
 pub use circuit::Circuit;
 pub use double_cage::DoubleCage;
 pub use dq::{DoubleCageMotor, InductionMotor, Outputs};
-pub use kloss::{kloss_moment, Kloss};
+pub use kloss::{kloss_moment, kloss_slope, Kloss};
 pub use machine::{Catalogue, Machine};
 pub use run_up::RunUp;
 pub use steady::BrakeCurve;

@@ -2,7 +2,7 @@
 //! the main field): the static moment–slip curve, the stator current and power factor, the
 //! breakdown point, and the DC-braking characteristic of the single cage.
 
-use crate::kloss::kloss_moment;
+use crate::kloss::{kloss_moment, kloss_slope};
 use crate::{Circuit, Machine, Mains};
 
 /// A complex number: only the few operations the circuit needs.
@@ -117,6 +117,11 @@ impl BrakeCurve {
     /// The braking moment at shaft speed `omega`, opposing it in either sense, N·m.
     pub fn moment(&self, omega: f64) -> f64 {
         kloss_moment(-omega / self.omega_b, self.m_b, 1.0)
+    }
+
+    /// `dM/domega` of the braking moment, N·m·s.
+    pub fn slope(&self, omega: f64) -> f64 {
+        -kloss_slope(-omega / self.omega_b, self.m_b, 1.0) / self.omega_b
     }
 }
 

@@ -21,6 +21,8 @@ pub enum CallError<E> {
     OutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
     NotAnInput { name: &'static str },
     DerivativeOrder { name: &'static str, order: i32 },
+    NotAnOutput { name: &'static str },
+    OutputDerivativeOrder { name: &'static str, order: i32, max: u32 },
     StepSize { h: f64 },
     StepSizeChanged { h: f64, previous: f64 },
     CommunicationPoint { given: f64, current: f64 },
@@ -70,6 +72,11 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
             CallError::DerivativeOrder { name, order } => {
                 write!(f, "derivative order {order} of {name}: orders start at 1")
             }
+            CallError::NotAnOutput { name } => write!(f, "variable {name} is not a Real output"),
+            CallError::OutputDerivativeOrder { name, order, max } => write!(
+                f,
+                "derivative order {order} of {name}: the modelDescription declares maxOutputDerivativeOrder=\"{max}\""
+            ),
             CallError::StepSize { h } => write!(f, "communication step size {h} is not a positive finite number"),
             CallError::StepSizeChanged { h, previous } => write!(
                 f,

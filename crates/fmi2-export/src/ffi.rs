@@ -403,14 +403,19 @@ pub unsafe fn set_real_input_derivatives<M: Model>(
 /// See the module documentation.
 pub unsafe fn get_real_output_derivatives<M: Model>(
     c: Fmi2Component,
-    _vr: *const u32,
-    _n: usize,
-    _order: *const c_int,
-    _value: *mut f64,
+    vr: *const u32,
+    n: usize,
+    order: *const c_int,
+    value: *mut f64,
 ) -> Fmi2Status {
-    // SAFETY: forwarded contract; no array is read.
+    // SAFETY: forwarded contract.
     let instance = unsafe { instance::<M>(c) };
-    guarded(instance, Function::GetRealOutputDerivatives, Instance::get_real_output_derivatives)
+    guarded(instance, Function::GetRealOutputDerivatives, |i| {
+        // SAFETY: vr[], order[] and value[] hold n elements (contract).
+        let (vrs, orders, values) =
+            unsafe { (slice(vr, n, "vr[]")?, slice(order, n, "order[]")?, slice_mut(value, n, "value[]")?) };
+        i.get_real_output_derivatives(vrs, orders, values)
+    })
 }
 
 /// # Safety

@@ -267,8 +267,20 @@ impl<M: Model> Instance<M> {
         Ok(Status::Ok)
     }
 
-    pub fn get_real_output_derivatives(&mut self) -> CallResult<M> {
-        Err(CallError::NotDeclared { capability: "maxOutputDerivativeOrder=\"0\"" })
+    pub fn get_real_output_derivatives(&mut self, vrs: &[u32], orders: &[c_int], values: &mut [f64]) -> CallResult<M> {
+        let max = M::DESCRIPTION.capabilities.max_output_derivative_order;
+        Self::require(max > 0, "maxOutputDerivativeOrder=\"0\"")?;
+        for ((&vr, &order), value) in vrs.iter().zip(orders).zip(values) {
+            let v = Self::variable(vr, Kind::Real)?;
+            if v.causality != Causality::Output {
+                return Err(CallError::NotAnOutput { name: v.name });
+            }
+            if !(1..=max as c_int).contains(&order) {
+                return Err(CallError::OutputDerivativeOrder { name: v.name, order, max });
+            }
+            *value = self.model.get_real_output_derivative(v.var, order).map_err(CallError::Model)?;
+        }
+        Ok(Status::Ok)
     }
 
     pub fn get_directional_derivative(&mut self) -> CallResult<M> {

@@ -58,6 +58,12 @@ pub trait Model: Sized {
         Err(Unsupported("input derivatives").into())
     }
 
+    /// The `order`-th time derivative (1 to the declared maximum) of a Real output at the
+    /// current time.
+    fn get_real_output_derivative(&mut self, _var: Self::Var, _order: i32) -> Result<f64, Self::Error> {
+        Err(Unsupported("output derivatives").into())
+    }
+
     /// Leaves initialization mode with the parameters set so far.
     fn exit_initialization_mode(&mut self) -> Result<(), Self::Error>;
 

@@ -63,6 +63,8 @@ pub struct Capabilities {
     pub can_interpolate_inputs: bool,
     pub can_get_and_set_fmu_state: bool,
     pub can_serialize_fmu_state: bool,
+    /// The highest order of `fmi2GetRealOutputDerivatives` (0: none).
+    pub max_output_derivative_order: u32,
 }
 
 /// What the layer knows of a model: generated from its modelDescription.xml.

@@ -40,6 +40,7 @@ const DESCRIPTION: Description<Var> = Description {
         can_interpolate_inputs: false,
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
+        max_output_derivative_order: 1,
     },
     variables: &[
         Variable {
@@ -94,6 +95,10 @@ impl Model for Toy {
             Var::Reached => return Err(ToyError("reached is an output".into())),
         }
         Ok(())
+    }
+    /// The time reached goes on at one second per second.
+    fn get_real_output_derivative(&mut self, _var: Var, _order: i32) -> Result<f64, ToyError> {
+        Ok(1.0)
     }
     fn exit_initialization_mode(&mut self) -> Result<(), ToyError> {
         Ok(())
@@ -176,6 +181,9 @@ fn a_panic_becomes_fatal_and_leaves_only_free() {
         let mut t = 0.0;
         assert_eq!(fmi2::fmi2GetReal(c, &2, 1, &mut t), 0);
         assert_eq!(t, 0.1 + 1000.0 * 1e-3);
+        let mut rate = 0.0;
+        assert_eq!(fmi2::fmi2GetRealOutputDerivatives(c, &2, 1, &1, &mut rate), 0);
+        assert_eq!(rate, 1.0);
         assert_eq!(fmi2::fmi2SetReal(c, &1, 1, &13.0), 0);
         assert_eq!(fmi2::fmi2DoStep(c, t, 1e-3, 1), Status::Fatal.code());
         assert_eq!(fmi2::fmi2GetReal(c, &2, 1, &mut t), Status::Error.code());

@@ -19,7 +19,7 @@
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
     canInterpolateInputs="true"
-    maxOutputDerivativeOrder="0"
+    maxOutputDerivativeOrder="1"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
@@ -146,17 +146,27 @@
     <ScalarVariable name="double_p" valueReference="147" causality="parameter" variability="fixed" description="p: number of pole pairs, double cage">
       <Integer start="3" min="1" max="100"/>
     </ScalarVariable>
+    <ScalarVariable name="M_peak" valueReference="20" causality="output" variability="continuous" initial="calculated" description="largest |M| since the start (sampled every 0.25 ms inside each step, so independent of the communication step)">
+      <Real unit="N.m"/>
+    </ScalarVariable>
+    <ScalarVariable name="I_s_peak" valueReference="21" causality="output" variability="continuous" initial="calculated" description="largest I_s since the start (sampled every 0.25 ms inside each step, so independent of the communication step)">
+      <Real unit="A"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
       <Unknown index="2" dependencies="1"/>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies="1"/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="1 5 6 7 8 9 11 12 13 14 15 16 17 19 20 21"/>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies="1 5 6 7 8 9 13 14 15"/>
+      <Unknown index="32" dependencies=""/>
+      <Unknown index="33" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

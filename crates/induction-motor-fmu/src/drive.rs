@@ -3,7 +3,7 @@
 //! same supply program.
 
 use crate::params::Params;
-use drives::{DoubleCageMotor, InductionMotor, Kloss, Outputs, ParamError, Phase, Program};
+use drives::{DoubleCageMotor, InductionMotor, Kloss, Outputs, ParamError, Phase, Program, Start};
 
 /// The most flux linkages a drive has (the double cage's six).
 pub const MAX_FLUXES: usize = 6;
@@ -85,6 +85,25 @@ impl Drive {
         match self {
             Drive::Kloss { program, .. } => program,
             Drive::Dq(motor) => motor.program(),
+            Drive::DoubleCage(motor) => motor.program(),
+        }
+    }
+
+    /// `dM/dt` at time `t`, shaft speed `omega` and its rate `omega_rate` (rad/s²): the law's
+    /// own derivative (the Kloss curve's slope along the speed and the V/f ramp, the dq
+    /// model's from its state derivatives), N·m/s.
+    pub fn moment_rate(&self, t: f64, omega: f64, omega_rate: f64) -> f64 {
+        match self {
+            Drive::Kloss { law, program } => {
+                let phase = program.phase(t);
+                let ratio_rate = match (phase, program.start) {
+                    (Phase::Ac { ratio, .. }, Start::Ramp { t_ramp, .. }) if ratio < 1.0 => 1.0 / t_ramp,
+                    _ => 0.0,
+                };
+                law.moment_rate_in(phase, ratio_rate, omega, omega_rate)
+            }
+            Drive::Dq(motor) => motor.moment_rate(t, omega),
+            Drive::DoubleCage(motor) => motor.moment_rate(t, omega),
         }
     }
 

@@ -6,6 +6,7 @@ mod drive;
 mod error;
 mod motor;
 mod params;
+mod peaks;
 
 /// The table generated from the modelDescription by `build.rs`.
 pub mod variables {

@@ -5,6 +5,7 @@
 use crate::drive::{Drive, DriveModel, MAX_FLUXES};
 use crate::error::MotorError;
 use crate::params::{home, Home, Params};
+use crate::peaks::Peaks;
 use crate::variables::{Var, DESCRIPTION};
 use drives::{Outputs, Sense};
 use fmi2_export::{communication_tolerance, Description, Model, Reader, Unsupported, Writer};
@@ -20,6 +21,7 @@ pub struct Motor {
     t: f64,
     /// `None` until built, and again after a parameter changes.
     drive: Option<Drive>,
+    peaks: Peaks,
 }
 
 fn sense_code(sense: Sense) -> i32 {
@@ -43,7 +45,7 @@ fn integer(p: &Params, var: Var) -> Option<i32> {
             let mut copy = *p;
             Some(*field(&mut copy) as i32)
         }
-        Home::Real(_) | Home::Input | Home::Output(_) => None,
+        Home::Real(_) | Home::Input | Home::Output(_) | Home::Peak(_) => None,
     }
 }
 
@@ -53,7 +55,9 @@ fn set_integer(p: &mut Params, var: Var, value: i32) -> Result<(), MotorError> {
         Home::Model => p.model = DriveModel::of(value).ok_or(bad)?,
         Home::Sense => p.sense = sense_of(value).ok_or(bad)?,
         Home::PolePairs(field) => *field(p) = u32::try_from(value).ok().filter(|&n| n > 0).ok_or(bad)?,
-        Home::Real(_) | Home::Input | Home::Output(_) => return Err(MotorError::NoSuchValue { var, kind: "Integer" }),
+        Home::Real(_) | Home::Input | Home::Output(_) | Home::Peak(_) => {
+            return Err(MotorError::NoSuchValue { var, kind: "Integer" })
+        }
     }
     Ok(())
 }
@@ -79,7 +83,7 @@ impl Model for Motor {
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
     fn new() -> Self {
-        Motor { params: Params::default(), omega: 0.0, omega_rate: 0.0, t: 0.0, drive: None }
+        Motor { params: Params::default(), omega: 0.0, omega_rate: 0.0, t: 0.0, drive: None, peaks: Peaks::default() }
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, MotorError> {
@@ -87,6 +91,7 @@ impl Model for Motor {
             Home::Real(field) => Ok(*field(&mut self.params)),
             Home::Input => Ok(self.omega),
             Home::Output(field) => self.outputs().map(|o| field(&o)),
+            Home::Peak(field) => Ok(field(&self.peaks)),
             Home::Model | Home::Sense | Home::PolePairs(_) => Err(MotorError::NoSuchValue { var, kind: "Real" }),
         }
     }
@@ -101,6 +106,7 @@ impl Model for Motor {
             _ => return Err(MotorError::NoSuchValue { var, kind: "settable Real" }),
         }
         self.drive = None;
+        self.peaks = Peaks::default();
         Ok(())
     }
 
@@ -111,6 +117,7 @@ impl Model for Motor {
     fn set_integer(&mut self, var: Var, value: i32) -> Result<(), MotorError> {
         set_integer(&mut self.params, var, value)?;
         self.drive = None;
+        self.peaks = Peaks::default();
         Ok(())
     }
 
@@ -124,6 +131,15 @@ impl Model for Motor {
         Ok(())
     }
 
+    /// `dM/dt` with the speed's rate as set by `fmi2SetRealInputDerivatives`.
+    fn get_real_output_derivative(&mut self, var: Var, _order: i32) -> Result<f64, MotorError> {
+        let (t, omega, omega_rate) = (self.t, self.omega, self.omega_rate);
+        match home(var) {
+            Home::Output(_) if var == Var::M => Ok(self.drive()?.moment_rate(t, omega, omega_rate)),
+            _ => Err(MotorError::NoSuchValue { var, kind: "output derivative" }),
+        }
+    }
+
     fn exit_initialization_mode(&mut self) -> Result<(), MotorError> {
         self.drive().map(|_| ())
     }
@@ -134,7 +150,7 @@ impl Model for Motor {
         // A communication point that the layer takes for the current time, if it is that close
         // to a supply instant, is the instant: every master switches at the same point.
         let [from, to] = [t, t + h].map(|s| drive.program().snap(s, communication_tolerance(s)));
-        drive.advance(from, to - from, start, end);
+        self.peaks.advance(drive, from, to - from, start, end);
         self.t = to;
         Ok(())
     }
@@ -148,12 +164,13 @@ impl Model for Motor {
             match home(variable.var) {
                 Home::Real(field) => w.f64(*field(&mut p)),
                 Home::Model | Home::Sense | Home::PolePairs(_) => w.u32(integer(&p, variable.var).unwrap_or(0) as u32),
-                Home::Input | Home::Output(_) => {}
+                Home::Input | Home::Output(_) | Home::Peak(_) => {}
             }
         }
-        for x in [self.omega, self.omega_rate, self.t] {
+        for x in [self.omega, self.omega_rate, self.t, self.peaks.m, self.peaks.i_s] {
             w.f64(x);
         }
+        w.u64(self.peaks.next);
         w.bool(self.drive.is_some());
         if let Some(drive) = &self.drive {
             drive.state().iter().for_each(|&x| w.f64(x));
@@ -167,10 +184,11 @@ impl Model for Motor {
             match home(variable.var) {
                 Home::Real(field) => *field(&mut p) = r.f64()?,
                 Home::Model | Home::Sense | Home::PolePairs(_) => set_integer(&mut p, variable.var, r.u32()? as i32)?,
-                Home::Input | Home::Output(_) => {}
+                Home::Input | Home::Output(_) | Home::Peak(_) => {}
             }
         }
         let (omega, omega_rate, t) = (r.f64()?, r.f64()?, r.f64()?);
+        let peaks = Peaks { m: r.f64()?, i_s: r.f64()?, next: r.u64()? };
         // The fallible part first: a failure leaves the model as it was.
         let drive = match r.bool()? {
             true => {
@@ -187,7 +205,7 @@ impl Model for Motor {
             false => None,
         };
         r.finish()?;
-        *self = Motor { params: p, omega, omega_rate, t, drive };
+        *self = Motor { params: p, omega, omega_rate, t, drive, peaks };
         Ok(())
     }
 }

@@ -3,6 +3,7 @@
 //! without a home here does not compile.
 
 use crate::drive::DriveModel;
+use crate::peaks::Peaks;
 use crate::variables::Var;
 use drives::{BrakeCurve, DcBraking, DoubleCage, Kloss, Machine, Mains, Outputs, Program, Sense, Start};
 
@@ -91,6 +92,8 @@ pub enum Home {
     /// `omega`, the shaft speed.
     Input,
     Output(fn(&Outputs) -> f64),
+    /// A peak since the start.
+    Peak(fn(&Peaks) -> f64),
 }
 
 pub fn home(var: Var) -> Home {
@@ -127,5 +130,7 @@ pub fn home(var: Var) -> Home {
         Var::double_R_r2 => Real(|p| &mut p.double_cage.r_r2),
         Var::double_L_lr2 => Real(|p| &mut p.double_cage.l_lr2),
         Var::double_p => PolePairs(|p| &mut p.double_cage.p),
+        Var::M_peak => Peak(|p| p.m),
+        Var::I_s_peak => Peak(|p| p.i_s),
     }
 }

@@ -5,6 +5,7 @@ use drives::dq::InductionMotor;
 use drives::Phase;
 
 use crate::integrate::{Dopri5, Failure, Hybrid};
+use crate::measure::running::{Measured, Measures};
 use crate::model::Model;
 use crate::modes::{Modes, NG};
 use crate::outputs::Outputs;
@@ -95,6 +96,7 @@ pub struct CoupledRun {
     modes: Modes,
     integrator: Box<Dopri5<NC, NG>>,
     scale: [f64; NC],
+    measures: Box<Measures>,
 }
 
 impl CoupledRun {
@@ -117,6 +119,7 @@ impl CoupledRun {
             modes,
             integrator: Box::new(Dopri5::new(settings.tolerance, settings.max_step)),
             scale,
+            measures: Box::new(Measures::new(&screen, settings.t_since)),
         })
     }
 
@@ -137,11 +140,18 @@ impl CoupledRun {
                 self.motor.open_stator(&mut psi);
                 self.y[N..].copy_from_slice(&psi);
             }
+            let measures = &mut self.measures;
+            let mut observe = |dense: &Dopri5<NC, NG>, t0, h, end| measures.observe(dense, t0, h, end);
             self.integrator
-                .advance(&sys, &mut self.t, &mut self.y, &mut self.modes, stop)
+                .advance(&sys, &mut self.t, &mut self.y, &mut self.modes, stop, &mut observe)
                 .map_err(|failure| StepError::Integration { t: segment, failure })?;
         }
         Ok(())
+    }
+
+    /// The running measures of the machine, as the simulator's.
+    pub fn measures(&self) -> Measured {
+        self.measures.read()
     }
 
     /// The machine's outputs and the motor's moment, N·m.
@@ -151,6 +161,6 @@ impl CoupledRun {
         let load = sys.load(&psi);
         let (mut d, mut g) = ([0.0; N], [0.0; NG]);
         let forces = evaluate(&self.model, &screen, Law::Modal(&self.modes), &load, &mut d, &mut g);
-        (Outputs::new(&self.model, &screen, &forces), if sys.phase(self.t) == Phase::Off { 0.0 } else { load.m })
+        (Outputs::new(&self.model, &screen, &d, &forces), if sys.phase(self.t) == Phase::Off { 0.0 } else { load.m })
     }
 }

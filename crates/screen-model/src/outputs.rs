@@ -15,6 +15,8 @@ pub struct Outputs {
     pub phi: f64,
     /// `phid`: the vibrator speed, rad/s.
     pub omega: f64,
+    /// `d omega/dt`, rad/s².
+    pub omega_dot: f64,
     pub x_dot: f64,
     pub y_dot: f64,
     pub alpha_dot: f64,
@@ -45,7 +47,7 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    pub fn new(m: &Model, y: &State, f: &Forces) -> Self {
+    pub fn new(m: &Model, y: &State, dy: &State, f: &Forces) -> Self {
         let p = interaction_force(m, y[PHI].sin_cos(), y[PHI + RATE], &f.qdd);
         let layer_x = [y[x_layer(0)], y[x_layer(1)], y[x_layer(2)], y[x_layer(3)]];
         Outputs {
@@ -54,6 +56,7 @@ impl Outputs {
             alpha: y[ALPHA],
             phi: y[PHI],
             omega: y[PHI + RATE],
+            omega_dot: dy[PHI + RATE],
             x_dot: y[X + RATE],
             y_dot: y[Y + RATE],
             alpha_dot: y[ALPHA + RATE],

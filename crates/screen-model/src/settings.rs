@@ -31,6 +31,8 @@ pub struct Settings {
     /// Step of [`Method::Rk4`], s.
     pub rk4_step: f64,
     pub friction: FrictionLaw,
+    /// From when the second maxima of the running measures count (e.g. the switch-off), s.
+    pub t_since: f64,
 }
 
 impl Default for Settings {
@@ -41,6 +43,7 @@ impl Default for Settings {
             max_step: 2e-3,
             rk4_step: 1e-5,
             friction: FrictionLaw::Stick,
+            t_since: 0.0,
         }
     }
 }
@@ -60,6 +63,9 @@ impl Settings {
         }
         if !(self.rk4_step >= 1e-8 && self.rk4_step <= 1e-3) {
             return err("rk4_step", self.rk4_step, "must lie in [1e-8, 1e-3] s");
+        }
+        if !(self.t_since >= 0.0 && self.t_since.is_finite()) {
+            return err("t_since", self.t_since, "must be finite and not negative");
         }
         if self.friction == FrictionLaw::Literal && self.method == Method::Events {
             return err("literal_friction", 1.0, "needs the rk4 method: the literal laws chatter");

@@ -4,6 +4,7 @@
 use std::fmt;
 
 use crate::integrate::{Dopri5, Failure, Rk4, Stats};
+use crate::measure::running::{Measured, Measures, SAMPLE};
 use crate::model::Model;
 use crate::modes::{Modes, NG};
 use crate::outputs::Outputs;
@@ -110,6 +111,9 @@ pub struct Simulator {
     pub(crate) inputs: Inputs,
     integrator: Integrator,
     scale: State,
+    pub(crate) measures: Box<Measures>,
+    /// The measures before the step in progress, to restore when it fails.
+    saved_measures: Box<Measures>,
 }
 
 impl Simulator {
@@ -118,6 +122,7 @@ impl Simulator {
         settings.validate().map_err(ModelError::Param)?;
         let model = Model::new(params).map_err(ModelError::Param)?;
         let (y, modes) = rest_state(&model);
+        let measures = Box::new(Measures::new(&y, settings.t_since));
         let sim = Simulator {
             model,
             settings,
@@ -127,6 +132,8 @@ impl Simulator {
             inputs: Inputs::default(),
             integrator: Integrator::new(&settings),
             scale: error_scale(),
+            saved_measures: measures.clone(),
+            measures,
         };
         if !sim.is_finite() {
             return Err(ModelError::NoRestState);
@@ -138,7 +145,7 @@ impl Simulator {
     pub fn with_settings(&self, settings: Settings) -> Result<Self, ModelError> {
         settings.validate().map_err(ModelError::Param)?;
         let c = Checkpoint { h: settings.max_step.min(1e-4), stats: Stats::default(), ..self.checkpoint() };
-        Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c))
+        Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c, self.measures.clone()))
     }
 
     pub fn params(&self) -> &Params {
@@ -173,6 +180,12 @@ impl Simulator {
         self.integrator.stats()
     }
 
+    /// The running measures at the last instant of their sampling grid (every
+    /// [`SAMPLE`](crate::measure::running::SAMPLE) s).
+    pub fn measures(&self) -> Measured {
+        self.measures.read()
+    }
+
     /// Advances by `h` with `inputs` starting at their values and changing at their rates.
     /// On error nothing changes.
     pub fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), StepError> {
@@ -205,12 +218,29 @@ impl Simulator {
             excitation,
             scale: &self.scale,
         };
+        self.saved_measures.clone_from(&self.measures);
+        let (t, y, modes, measures) = (&mut self.t, &mut self.y, &mut self.modes, &mut self.measures);
         let result = match &mut self.integrator {
-            Integrator::Events(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
-            Integrator::Rk4(i) => i.advance(&sys, &mut self.t, &mut self.y, &mut self.modes, t_end),
+            Integrator::Events(i) => {
+                i.advance(&sys, t, y, modes, t_end, &mut |dense, t0, h, end| measures.observe(dense, t0, h, end))
+            }
+            // The fixed-step method stops at every instant of the sampling grid.
+            Integrator::Rk4(i) => {
+                let mut result = Ok(());
+                while *t < t_end && result.is_ok() {
+                    let next = measures.next_time();
+                    let on_grid = next <= t_end + 1e-9 * SAMPLE;
+                    result = i.advance(&sys, t, y, modes, if on_grid { next.min(t_end) } else { t_end });
+                    if on_grid && result.is_ok() {
+                        measures.push(y);
+                    }
+                }
+                result
+            }
         };
         result.map_err(|failure| {
             self.restore(&saved);
+            self.measures.clone_from(&self.saved_measures);
             StepError::Integration { t: saved.t, failure }
         })
     }
@@ -236,7 +266,7 @@ impl Simulator {
             FrictionLaw::Stick => Law::Modal(&self.modes),
         };
         let forces = evaluate(&self.model, &self.y, law, &self.inputs.at(0.0), &mut dy, &mut g);
-        Outputs::new(&self.model, &self.y, &forces)
+        Outputs::new(&self.model, &self.y, &dy, &forces)
     }
 
     pub(crate) fn checkpoint(&self) -> Checkpoint {
@@ -260,7 +290,13 @@ impl Simulator {
         }
     }
 
-    pub(crate) fn rebuild(model: Model, settings: Settings, inputs: Inputs, c: &Checkpoint) -> Self {
+    pub(crate) fn rebuild(
+        model: Model,
+        settings: Settings,
+        inputs: Inputs,
+        c: &Checkpoint,
+        measures: Box<Measures>,
+    ) -> Self {
         let mut sim = Simulator {
             model,
             settings,
@@ -270,6 +306,8 @@ impl Simulator {
             inputs,
             integrator: Integrator::new(&settings),
             scale: error_scale(),
+            saved_measures: measures.clone(),
+            measures,
         };
         sim.restore(c);
         sim

@@ -2,12 +2,14 @@
 //! continues bit-identically in another.
 //!
 //! Layout (little endian): magic `SSCR`, version u32, payload, FNV-1a 64 hash of all before
-//! it. Payload: parameters (24 f64), settings (method u8, friction u8, 3 f64), time, state
-//! (53 f64), modes, inputs (6 f64), proposed step, work counters (6 u64).
+//! it. Payload: parameters (24 f64), settings (method u8, friction u8, 4 f64), time, state
+//! (53 f64), modes, inputs (6 f64), proposed step, work counters (6 u64), running measures
+//! (`Measures::VALUES` f64).
 
 use std::fmt;
 
 use crate::integrate::Stats;
+use crate::measure::running::Measures;
 use crate::model::Model;
 use crate::modes::Modes;
 use crate::params::Params;
@@ -16,9 +18,10 @@ use crate::simulator::{Checkpoint, Simulator};
 use crate::state::{Inputs, N};
 
 const MAGIC: &[u8; 4] = b"SSCR";
-const VERSION: u32 = 2;
+const VERSION: u32 = 3;
 /// Length of a snapshot in bytes.
-pub const SNAPSHOT_LEN: usize = 4 + 4 + 24 * 8 + 2 + 3 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + 8;
+pub const SNAPSHOT_LEN: usize =
+    4 + 4 + 24 * 8 + 2 + 4 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + Measures::VALUES * 8 + 8;
 
 /// Why bytes are not a snapshot of this model.
 #[derive(Clone, Debug, PartialEq)]
@@ -83,7 +86,7 @@ impl Simulator {
         }
         let s = &self.settings;
         let i = &self.inputs;
-        let values = [s.tolerance, s.max_step, s.rk4_step, self.t];
+        let values = [s.tolerance, s.max_step, s.rk4_step, s.t_since, self.t];
         let flags = [(s.method == Method::Rk4) as u8, (s.friction == FrictionLaw::Literal) as u8];
         out.extend_from_slice(&flags);
         let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
@@ -96,6 +99,8 @@ impl Simulator {
         for c in [st.rhs_evals, st.steps, st.rejected, st.events, st.locating, st.probes] {
             out.extend_from_slice(&c.to_le_bytes());
         }
+        let mut measures = *self.measures;
+        measures.visit(&mut |v| out.extend_from_slice(&v.to_le_bytes()));
         let hash = fnv1a(out);
         out.extend_from_slice(&hash.to_le_bytes());
     }
@@ -123,7 +128,8 @@ impl Simulator {
         let flags: [u8; 2] = r.take();
         let method = if flags[0] == 1 { Method::Rk4 } else { Method::Events };
         let friction = if flags[1] == 1 { FrictionLaw::Literal } else { FrictionLaw::Stick };
-        let settings = Settings { method, friction, tolerance: r.f64(), max_step: r.f64(), rk4_step: r.f64() };
+        let (tolerance, max_step, rk4_step, t_since) = (r.f64(), r.f64(), r.f64(), r.f64());
+        let settings = Settings { method, friction, tolerance, max_step, rk4_step, t_since };
         let t = r.f64();
         let mut y = [0.0; N];
         y.iter_mut().for_each(|v| *v = r.f64());
@@ -139,6 +145,10 @@ impl Simulator {
             locating: r.u64(),
             probes: r.u64(),
         };
+        let mut measures = Box::new(Measures::new(&y, t_since));
+        if !measures.visit(&mut |v| *v = r.f64()) {
+            return Err(SnapshotError::Invalid("running measures out of range".into()));
+        }
         settings.validate().map_err(|e| SnapshotError::Invalid(e.to_string()))?;
         let model = Model::new(params).map_err(|e| SnapshotError::Invalid(e.to_string()))?;
         if !(t.is_finite() && h > 0.0 && y.iter().all(|v| v.is_finite())) {
@@ -147,7 +157,7 @@ impl Simulator {
         if !inputs.is_finite() {
             return Err(SnapshotError::Invalid("non-finite inputs".into()));
         }
-        let restored = Simulator::rebuild(model, settings, inputs, &Checkpoint { t, y, modes, h, stats });
+        let restored = Simulator::rebuild(model, settings, inputs, &Checkpoint { t, y, modes, h, stats }, measures);
         if !restored.is_finite() {
             return Err(SnapshotError::Invalid("the state gives non-finite outputs".into()));
         }

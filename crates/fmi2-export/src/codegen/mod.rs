@@ -104,12 +104,14 @@ fn emit(checked: &Checked, guid: &str, source: &str) -> String {
         out,
         "    Description {{\n        model_identifier: {:?},\n        guid: {guid:?},\n        capabilities: Capabilities {{\n            \
          can_handle_variable_communication_step_size: {},\n            can_interpolate_inputs: {},\n            \
-         can_get_and_set_fmu_state: {},\n            can_serialize_fmu_state: {},\n        }},\n        variables: &[",
+         can_get_and_set_fmu_state: {},\n            can_serialize_fmu_state: {},\n            \
+         max_output_derivative_order: {},\n        }},\n        variables: &[",
         checked.model_identifier,
         c.can_handle_variable_communication_step_size,
         c.can_interpolate_inputs,
         c.can_get_and_set_fmu_state,
         c.can_serialize_fmu_state,
+        c.max_output_derivative_order,
     );
     let mut by_vr: Vec<&CheckedVariable> = checked.variables.iter().collect();
     by_vr.sort_by_key(|v| v.vr);

@@ -69,14 +69,16 @@ fn capabilities(md: &ModelDescription) -> Result<(String, Capabilities), String>
             return Err(format!("CoSimulation declares {absent}=\"true\", which the layer does not provide"));
         }
     }
-    if cs.get("maxOutputDerivativeOrder").is_some_and(|v| v != "0") {
-        return Err("CoSimulation declares maxOutputDerivativeOrder > 0, which the layer does not provide".into());
-    }
+    let order = cs.get("maxOutputDerivativeOrder").map_or("0", String::as_str);
+    let max_output_derivative_order = order.parse().map_err(|_| {
+        format!("CoSimulation attribute maxOutputDerivativeOrder=\"{order}\" is not an unsigned integer")
+    })?;
     let capabilities = Capabilities {
         can_handle_variable_communication_step_size: flag(cs, "canHandleVariableCommunicationStepSize")?,
         can_interpolate_inputs: flag(cs, "canInterpolateInputs")?,
         can_get_and_set_fmu_state: flag(cs, "canGetAndSetFMUstate")?,
         can_serialize_fmu_state: flag(cs, "canSerializeFMUstate")?,
+        max_output_derivative_order,
     };
     Ok((model_identifier, capabilities))
 }

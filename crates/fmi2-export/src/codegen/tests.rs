@@ -46,6 +46,13 @@ fn a_valid_description_generates_its_table() {
     let guid = guid(VALID);
     assert!(packaged.contains(&format!("guid=\"{guid}\"")));
     assert_eq!(guid.len(), 38);
+    assert!(code.contains("max_output_derivative_order: 0,"), "not declared: none");
+    let (code, _) = generate_from(
+        &VALID.replace("canSerializeFMUstate", "maxOutputDerivativeOrder=\"1\" canSerializeFMUstate"),
+        "t",
+    )
+    .unwrap();
+    assert!(code.contains("max_output_derivative_order: 1,"));
 }
 
 #[test]
@@ -99,6 +106,10 @@ fn inconsistencies_name_their_variable() {
         (
             VALID.replace("canSerializeFMUstate=\"true\"", "providesDirectionalDerivative=\"true\""),
             "providesDirectionalDerivative",
+        ),
+        (
+            VALID.replace("canSerializeFMUstate=\"true\"", "maxOutputDerivativeOrder=\"one\""),
+            "maxOutputDerivativeOrder=\"one\" is not an unsigned integer",
         ),
     ];
     for (xml, expected) in cases {

@@ -72,7 +72,9 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         }
     }
 
-    /// Advances `(t, y)` to exactly `t_end`, switching `modes` at every located event.
+    /// Advances `(t, y)` to exactly `t_end`, switching `modes` at every located event. After
+    /// each accepted step `[t, t + h]`, cut at `end` by an event or not, `observe(self, t, h,
+    /// end)` may read the step's dense output ([`dense_at`](Self::dense_at)).
     pub fn advance<S: Hybrid<N, G>>(
         &mut self,
         sys: &S,
@@ -80,6 +82,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         y: &mut [f64; N],
         modes: &mut S::Modes,
         t_end: f64,
+        observe: &mut impl FnMut(&Self, f64, f64, f64),
     ) -> Result<(), Failure> {
         sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
         self.stats.rhs_evals += 1;
@@ -111,6 +114,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
             let grow = if err > 0.0 { (0.9 * err.powf(-0.2)).clamp(0.2, 5.0) } else { 5.0 };
             if let Some(index) = CHECKED.iter().position(|&s| first_hit(&self.g[s])) {
                 if let Some(te) = self.locate(sys, *t, h, modes, index) {
+                    observe(self, *t, h, te);
                     *t = te;
                     y.copy_from_slice(&self.probe);
                     sys.resolve(*t, y, modes, &mut self.k[0], &mut self.g[0])?;
@@ -120,6 +124,8 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
                     continue;
                 }
             }
+            self.prepare_dense(h);
+            observe(self, *t, h, if last { t_end } else { *t + h });
             *t = if last { t_end } else { *t + h };
             y.copy_from_slice(&self.y_new);
             self.k[0] = self.k[6];
@@ -251,14 +257,15 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         }
     }
 
+    /// The state at `t + theta·h` of the last accepted step `[t, t + h]` on its dense output.
+    pub fn dense_at(&self, theta: f64, out: &mut [f64; N]) {
+        interpolate(&self.dense, theta, out);
+    }
+
     /// The state at `t + theta·h` on the dense output and its switching functions, all of them
     /// with the right-hand side (`forced`) or those of the state alone: `probe`, `probe_g`.
     fn probe_at<S: Hybrid<N, G>>(&mut self, sys: &S, t: f64, h: f64, theta: f64, modes: &S::Modes, forced: bool) {
-        let t1 = 1.0 - theta;
-        for i in 0..N {
-            let d = &self.dense;
-            self.probe[i] = d[0][i] + theta * (d[1][i] + t1 * (d[2][i] + theta * (d[3][i] + t1 * d[4][i])));
-        }
+        interpolate(&self.dense, theta, &mut self.probe);
         self.stats.probes += 1;
         if forced {
             sys.eval(t + theta * h, &self.probe, modes, &mut self.probe_dy, &mut self.probe_g);
@@ -275,5 +282,13 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
 fn axpy<const N: usize>(acc: &mut [f64; N], a: f64, k: &[f64; N]) {
     for (s, k) in acc.iter_mut().zip(k) {
         *s += a * k;
+    }
+}
+
+/// The continuous extension with coefficients `d` at `theta` of its step.
+fn interpolate<const N: usize>(d: &[[f64; N]; 5], theta: f64, out: &mut [f64; N]) {
+    let t1 = 1.0 - theta;
+    for i in 0..N {
+        out[i] = d[0][i] + theta * (d[1][i] + t1 * (d[2][i] + theta * (d[3][i] + t1 * d[4][i])));
     }
 }
