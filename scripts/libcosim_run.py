@@ -27,7 +27,6 @@ import master
 ROOT = Path(__file__).resolve().parent.parent
 STRUCTURE = ROOT / "scripts" / "osp" / "OspSystemStructure.xml"
 NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
-MOTOR_OUTPUTS = ["M", "I_s", "P_el"]
 
 
 def structure_with_step(step_ns, folder):
@@ -87,7 +86,8 @@ def run(step_ns, stop_time, screen_start=None, motor_start=None, stop_when_rever
     """Steps the coupled FMUs to `stop_time` (s), or until omega changes sign after
     `stop_when_reversed_after` s. Returns a master.Record with the columns of master.run."""
     ex = Execution(step_ns, screen_start, motor_start)
-    record = master.Record(["t", "M"] + master.SCREEN_OUTPUTS + [f"drive_{n}" for n in MOTOR_OUTPUTS])
+    screen_names = master.SCREEN_OUTPUTS + master.SCREEN_MEASURES
+    record = master.Record(["t", "M"] + screen_names + [f"drive_{n}" for n in master.DRIVE_OUTPUTS])
     n_steps = int(round(stop_time * 1e9 / ex.step_ns))
     sense = 0.0
     # The engine initializes the slaves in its first step and observes from then on: the record
@@ -96,8 +96,8 @@ def run(step_ns, stop_time, screen_start=None, motor_start=None, stop_when_rever
         if not ex.execution.step():
             raise RuntimeError(f"libcosim failed to step at {k * ex.step_ns} ns")
         t = k * ex.step_ns * 1e-9
-        screen = ex.reals("screen", master.SCREEN_OUTPUTS)
-        motor = ex.reals("motor", MOTOR_OUTPUTS)
+        screen = ex.reals("screen", screen_names)
+        motor = ex.reals("motor", master.DRIVE_OUTPUTS)
         record.rows.append([t, motor[0]] + screen + motor)
         omega = screen[master.SCREEN_OUTPUTS.index("omega")]
         if stop_when_reversed_after is not None and t >= stop_when_reversed_after:
@@ -111,7 +111,7 @@ def run(step_ns, stop_time, screen_start=None, motor_start=None, stop_when_rever
 
 
 def main():
-    import measure
+    import main as main_job
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--step-ns", type=int, default=1_000_000, help="communication step, integer ns")
@@ -120,7 +120,7 @@ def main():
     p.add_argument("--feed", type=float, default=0.2)
     a = p.parse_args()
     record = run(a.step_ns, a.stop, {"feed_ratio": a.feed}, {"drive_model": {"kloss": 1, "dq": 2}[a.motor], "t_off": 1e6})
-    s = measure.steady(record, 2.0)
+    s = main_job.summary(record, a.stop)
     print("steady: A_x = {A_x:.5f} m  A_y = {A_y:.5f} m  omega = {omega:.3f} rad/s  k_p = {k_p:.3f}".format(**s))
 
 

@@ -3,7 +3,13 @@ scripts/master.py) through start-up, steady state, switch-off and coasting to st
 with a CSV, a plot with the phases marked, and a summary.
 
     python scripts/main.py [--scenario NAME|FILE] [--motor kloss|dq|double-cage] [--feed 0.2] [--unbalance 11]
-                           [--t-off 15] [--stop 120] [--step 1e-3] [--out out]
+                           [--t-off 15] [--stop 120] [--step S] [--hold] [--out out]
+
+The summary is what the FMUs measure themselves, independently of the communication step
+(amplitudes per revolution, speed and transport over the last 2 s before t_off, maxima since
+the start and since t_off, the motor's peaks), so the coupling takes the largest step that keeps
+it within 1 % of the monolithic run (README, "The communication step"), with the coupling
+extrapolated by the FMUs' output derivatives (--hold: a zero-order hold instead).
 
 Scenarios by name: default (11 kg, feed 0.2), soft-start (V/f ramp over 4 s), braked-stop (DC
 injection 40 V for 10 s after switch-off), and the paper's ten cases paper-<m_n>-<feed>, e.g.
@@ -26,13 +32,14 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 import master  # noqa: E402
-import measure  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu"
 # drive_model of the motor FMU: the Kloss law, the single-cage dq model, the double-cage dq model.
 MOTOR_CODES = {"kloss": 1, "dq": 2, "double-cage": 3}
 PAPER_CASES = [(m_n, feed) for m_n in (11, 20) for feed in (0.001, 0.1, 0.2, 0.3, 0.4)]
+# The communication step of each drive model (README, "The communication step"), s.
+STEPS = {"kloss": 1e-2, "dq": 5e-3}
 # What each named scenario changes in the motor's start values.
 NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 10.0, "U_dc": 40.0}}
 
@@ -47,7 +54,8 @@ def parse(argv):
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
     p.add_argument("--t-off", type=float, default=15.0, help="supply off, s")
     p.add_argument("--stop", type=float, default=120.0, help="latest stop time, s")
-    p.add_argument("--step", type=float, default=1e-3, help="communication step, s")
+    p.add_argument("--step", type=float, help="communication step, s (default: 10 ms for the Kloss law, 5 ms for the dq model)")
+    p.add_argument("--hold", action="store_true", help="hold the inputs over a step (no output derivatives)")
     p.add_argument("--out", type=Path, default=ROOT / "out", help="folder for the CSV and the PNG")
     return p.parse_args(argv)
 
@@ -68,7 +76,8 @@ def scenario(args):
         extra = {"screen": {}, "motor": {}, **json.loads(Path(name).read_text())}
     else:
         sys.exit(f"unknown scenario {name!r}: {', '.join(NAMED)}, paper-<m_n>-<feed> or a JSON file")
-    screen = {"feed_ratio": feed, "m_n": m_n}
+    # The screen's second maxima count from the switch-off: the coasting maxima.
+    screen = {"feed_ratio": feed, "m_n": m_n, "t_since": motor["t_off"]}
     if m_n > 15:
         screen["J_cn"] = 0.15  # MODEL.md: the 20 kg unbalance's central inertia
     screen.update(extra["screen"])
@@ -87,24 +96,36 @@ def progress_bar(stop):
     return show
 
 
-def cosimulate(case, step, progress=None):
-    """The two FMUs from rest to the first reversal after switch-off (or the stop time)."""
+def cosimulate(case, step, progress=None, derivatives=True):
+    """The two FMUs from rest to the first reversal after switch-off (or the stop time), and
+    the wall time of the co-simulation loop alone, s."""
     screen = master.Slave(str(FMU / "SuspendedScreen.fmu"), "screen", case["screen"])
     motor = master.Slave(str(FMU / "InductionMotor.fmu"), "motor", case["motor"])
     try:
-        return master.run(screen, motor, case["stop"], step, case["motor"]["t_off"], progress=progress)
+        clock = time.perf_counter()
+        record = master.run(screen, motor, case["stop"], step, case["motor"]["t_off"], progress=progress,
+                            derivatives=derivatives)
+        return record, time.perf_counter() - clock
     finally:
         screen.close()
         motor.close()
 
 
-def summary(record, t_off):
-    """What the issue asks for: steady state before t_off, maxima, coasting time, motor peaks."""
-    steady_part = master.Record(record.names, [r for r in record.rows if r[0] <= t_off])
-    result = {**measure.steady(steady_part, 2.0), **measure.transient(record, t_off)}
-    result["M_peak"] = float(np.abs(record.column("drive_M")).max())
-    result["I_peak"] = float(np.abs(record.column("drive_I_s")).max())
-    return result
+def summary(record, t_off, g=9.81, beta=np.radians(15.0)):
+    """What the FMUs measured: the steady state over the 2 s before t_off and the start-up maxima
+    as read at t_off, the coasting maxima and the motor's peaks at the end, the coasting time."""
+    t = record.column("t")
+    at_off, end = int(np.nonzero(t <= t_off + 1e-9)[0][-1]), len(t) - 1
+    read = lambda name, row: float(record.column(name)[row])  # noqa: E731
+    r = {"A_x": read("A_x", at_off), "A_y": read("A_y", at_off), "omega": read("omega_mean", at_off),
+         "v_transport": read("v_transport_mean", at_off), "coasting_time": float(t[end] - t_off)}
+    r["k_p"] = r["A_y"] * r["omega"] ** 2 / (g * np.cos(beta))
+    for q in ("x", "y", "alpha"):
+        r[f"{q}_start_up"] = read(f"{q}_max", at_off)
+        r[f"{q}_coasting"] = read(f"{q}_max_since", end)
+    if "drive_M_peak" in record.names:
+        r["M_peak"], r["I_peak"] = read("drive_M_peak", end), read("drive_I_s_peak", end)
+    return r
 
 
 def run_up_end(t, omega, t_off):
@@ -115,18 +136,27 @@ def run_up_end(t, omega, t_off):
 
 
 def plot(record, t_off, title, path):
+    """What the FMUs measure, faithful at any communication step: the speed, the amplitudes of
+    each vibrator revolution and the running maxima of the deviations from rest."""
     t = record.column("t")
     end = run_up_end(t, record.column("omega"), t_off)
     fig, axes = plt.subplots(4, 1, sharex=True, figsize=(10, 9))
+    panels = [
+        ([("omega", "omega")], "omega [rad/s]"),
+        ([("A_x_rev", "x"), ("A_y_rev", "y")], "amplitude per revolution [m]"),
+        ([("x_max", "|x - x0|"), ("y_max", "|y - y0|")], "largest deviation [m]"),
+        ([("alpha_max", "|alpha - alpha0|")], "largest deviation [rad]"),
+    ]
     phases = [((t[0], end), "tab:orange", "start-up"), ((end, t_off), "tab:green", "steady state"),
               ((t_off, t[-1]), "tab:blue", "switch-off, coasting")]
-    for ax, (name, label) in zip(axes, [("omega", "omega [rad/s]"), ("x", "x [m]"), ("y", "y [m]"), ("alpha", "alpha [rad]")]):
-        ax.plot(t, record.column(name), lw=0.6, color="k")
+    for ax, (curves, label) in zip(axes, panels):
+        for (name, legend), color in zip(curves, ("k", "tab:red")):
+            ax.plot(t, record.column(name), lw=0.8, color=color, label=legend)
         ax.set_ylabel(label)
         for (a, b), color, phase in phases:
-            ax.axvspan(a, b, color=color, alpha=0.12, label=phase)
+            ax.axvspan(a, b, color=color, alpha=0.12, label=phase if ax is axes[0] else None)
         ax.grid(alpha=0.3)
-    axes[0].legend(loc="lower right", fontsize=8)
+        ax.legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("t [s]")
     fig.suptitle(title)
     fig.tight_layout()
@@ -168,25 +198,29 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
     case = scenario(args)
     t_off = case["motor"]["t_off"]
-    clock = time.perf_counter()
-    record = cosimulate(case, args.step, progress_bar(case["stop"]))
-    wall = time.perf_counter() - clock
+    motor_name = [k for k, v in MOTOR_CODES.items() if v == case["motor"]["drive_model"]][0]
+    step = args.step or STEPS[motor_name]
+    derivatives = not args.hold
+    record, wall = cosimulate(case, step, progress_bar(case["stop"]), derivatives)
     print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
-    motor_name = [k for k, v in MOTOR_CODES.items() if v == case["motor"]["drive_model"]][0]
     title = (f"{args.scenario}: m_n = {case['screen']['m_n']:g} kg, feed {case['screen']['feed_ratio']:g}, "
              f"{motor_name} motor, supply off at {t_off:g} s")
     plot(record, t_off, title, png_path)
     s = summary(record, t_off)
     print(f"wrote {csv_path} and {png_path}")
-    print(f"{title}; simulated {record.column('t')[-1]:.2f} s in {wall:.1f} s wall, step {args.step:g} s")
+    simulated = record.column("t")[-1]
+    coupling = "extrapolated with output derivatives" if derivatives else "held"
+    print(f"{title}; simulated {simulated:.2f} s in {wall:.2f} s wall of the co-simulation loop "
+          f"(real-time factor {simulated / wall:.0f}), step {step:g} s, inputs {coupling}")
     report(s, t_off)
     changed = {k for k in ("t_ramp", "t_dc") if case["motor"].get(k, 0) > 0}
     if changed:
         plain = {**case, "motor": {k: v for k, v in case["motor"].items() if k not in changed}}
         print("reference run without " + " and ".join(changed) + " ...", file=sys.stderr)
-        compare(s, summary(cosimulate(plain, args.step), t_off), {k: case["motor"][k] for k in changed})
+        compare(s, summary(cosimulate(plain, step, derivatives=derivatives)[0], t_off),
+                {k: case["motor"][k] for k in changed})
 
 
 if __name__ == "__main__":

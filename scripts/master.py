@@ -1,18 +1,21 @@
 """A fixed-step co-simulation master over fmpy: the screen FMU and a drive.
 
 The drive moment and the vibrator speed form an algebraic loop across the FMU boundary. It is
-broken the Jacobi way with a zero-order hold:
+broken the Jacobi way:
 
 1. At each communication point t_k the screen goes first: its speed omega(t_k) is a state (no
    direct feedthrough from M), so it is known without the drive.
 2. The drive reads omega(t_k) and gives M(t_k). The Kloss law has a direct feedthrough and
    answers M(omega(t_k)); the dq model's M depends on its fluxes only.
-3. Both step over [t_k, t_k + h] with their inputs held at the t_k values (zero-order hold, no
-   extrapolation: no input derivatives are set), independently of each other.
+3. Both step over [t_k, t_k + h] independently of each other, with their inputs either held at
+   the t_k values (zero-order hold), or, with `derivatives=True`, extrapolated linearly with the
+   other FMU's own output derivative (fmi2GetRealOutputDerivatives -> fmi2SetRealInputDerivatives:
+   d omega/dt of the screen, dM/dt of the drive).
 
-The error of the hold is of first order in h; scripts/cosim_study.py shows it against the
-monolithic run (crates/induction-motor-fmu/examples/monolithic.rs). A drive is either an FMU
-with input `omega` and output `M` (connected name to name) or a Python function of (t, omega).
+The error of the hold is of first order in h, that of the extrapolation of second order;
+scripts/cosim_study.py shows both against the monolithic run
+(crates/induction-motor-fmu/examples/monolithic.rs). A drive is either an FMU with input `omega`
+and output `M` (connected name to name) or a Python function of (t, omega).
 """
 
 import shutil
@@ -20,7 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
+from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
 
 
 class Slave:
@@ -65,10 +68,44 @@ class Slave:
     def step(self, t, h):
         self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
 
+    def port(self, names):
+        """Fixed arrays for the variables `names`, read and written without new ctypes objects."""
+        return Port(self.fmu, self.refs(names))
+
     def close(self):
         self.fmu.terminate()
         self.fmu.freeInstance()
         shutil.rmtree(self.unzipped, ignore_errors=True)
+
+
+class Port:
+    """Some Real variables of one FMU with their ctypes arrays made once: the master's per-step
+    calls then cost the FMU's work and little of Python's."""
+
+    def __init__(self, fmu, refs):
+        n = len(refs)
+        self.fmu, self.n = fmu, n
+        self.vr = (fmi2ValueReference * n)(*refs)
+        self.order = (fmi2Integer * n)(*([1] * n))
+        self.values = (fmi2Real * n)()
+
+    def get(self):
+        self.fmu.fmi2GetReal(self.fmu.component, self.vr, self.n, self.values)
+        return list(self.values)
+
+    def set(self, values):
+        self.values[:] = values
+        self.fmu.fmi2SetReal(self.fmu.component, self.vr, self.n, self.values)
+
+    def derivatives(self):
+        """The first time derivatives of the (output) variables."""
+        self.fmu.fmi2GetRealOutputDerivatives(self.fmu.component, self.vr, self.n, self.order, self.values)
+        return list(self.values)
+
+    def set_derivatives(self, values):
+        """The first time derivatives of the (input) variables over the next step."""
+        self.values[:] = values
+        self.fmu.fmi2SetRealInputDerivatives(self.fmu.component, self.vr, self.n, self.order, self.values)
 
 
 @dataclass
@@ -86,50 +123,63 @@ class Record:
 
 
 SCREEN_OUTPUTS = ["x", "y", "alpha", "phi", "omega", "v_transport", "x_layer1", "x_layer2", "x_layer3", "x_layer4"]
+# What the screen measures itself, independently of the communication step (every 0.25 ms from
+# its dense output): over the last 2 s, and maxima since the start and since its t_since.
+SCREEN_MEASURES = ["A_x", "A_y", "A_x_rev", "A_y_rev", "omega_mean", "v_transport_mean", "x_max", "y_max",
+                   "alpha_max", "x_max_since", "y_max_since", "alpha_max_since"]
+DRIVE_OUTPUTS = ["M", "I_s", "P_el", "M_peak", "I_s_peak"]
 
 
-def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None):
+def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False):
     """Steps `screen` (a Slave) and `drive` (a Slave or a function (t, omega) -> M) to
-    `stop_time`, or until omega changes sign after `stop_when_reversed_after` seconds.
-    Returns a Record of time, M, the screen's outputs and the drive's (if an FMU)."""
-    out_refs = screen.refs(SCREEN_OUTPUTS)
-    omega_index = SCREEN_OUTPUTS.index("omega")
-    m_ref = screen.refs(["M"])
-    drive_outputs = []
-    if isinstance(drive, Slave):
-        drive_outputs = [n for n in ("M", "I_s", "P_el") if n in drive.vr]
-        drive_refs = drive.refs(drive_outputs)
-        drive_omega = drive.refs(["omega"])
-    record = Record(["t", "M"] + SCREEN_OUTPUTS + [f"drive_{n}" for n in drive_outputs])
+    `stop_time`, or until omega changes sign after `stop_when_reversed_after` seconds; with
+    `derivatives`, each FMU's inputs are extrapolated with the other's output derivative.
+    Returns a Record of time, M, the screen's outputs and measures and the drive's outputs (if
+    an FMU), every `every` communication points."""
+    names = SCREEN_OUTPUTS + [n for n in SCREEN_MEASURES if n in screen.vr]
+    outputs, omega_port, m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
+    omega_index = names.index("omega")
+    is_fmu = isinstance(drive, Slave)
+    drive_names = [n for n in DRIVE_OUTPUTS if is_fmu and n in drive.vr]
+    if is_fmu:
+        drive_outputs, drive_omega, drive_m = drive.port(drive_names), drive.port(["omega"]), drive.port(["M"])
+    record = Record(["t", "M"] + names + [f"drive_{n}" for n in drive_names])
     n_steps = int(round(stop_time / step))
-    values = screen.get(out_refs)
+    values = outputs.get()
     sense = 0.0
     for k in range(n_steps + 1):
         t = k * step
         omega = values[omega_index]
-        if isinstance(drive, Slave):
-            drive.fmu.setReal(drive_omega, [omega])
-            drive_values = drive.get(drive_refs)
+        moment_rate = 0.0
+        if is_fmu:
+            drive_omega.set([omega])
+            if derivatives:
+                drive_omega.set_derivatives(omega_port.derivatives())
+            drive_values = drive_outputs.get()
             moment = drive_values[0]
+            if derivatives:
+                moment_rate = drive_m.derivatives()[0]
         else:
             drive_values = []
             moment = drive(t, omega)
         if k % every == 0:
-            record.rows.append([t, moment] + list(values) + list(drive_values))
+            record.rows.append([t, moment] + values + drive_values)
         if stop_when_reversed_after is not None and t >= stop_when_reversed_after:
             if sense == 0.0:
                 sense = np.sign(omega)
             elif omega * sense <= 0.0:
                 if k % every:
-                    record.rows.append([t, moment] + list(values) + list(drive_values))
+                    record.rows.append([t, moment] + values + drive_values)
                 break
         if k == n_steps:
             break
-        screen.fmu.setReal(m_ref, [moment])
+        m_port.set([moment])
+        if derivatives:
+            m_port.set_derivatives([moment_rate])
         screen.step(t, step)
-        if isinstance(drive, Slave):
+        if is_fmu:
             drive.step(t, step)
-        values = screen.get(out_refs)
+        values = outputs.get()
         if progress is not None:
             progress(t + step)
     return record

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 import main as main_job
+import measure
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = [(11.0, 0.2), (11.0, 0.4), (20.0, 0.4)]
@@ -30,8 +31,8 @@ def run_up_time(t, omega):
 
 def start_up(m_n, feed, motor, step):
     args = ["--motor", motor, "--feed", str(feed), "--unbalance", str(m_n), "--t-off", str(T_OFF), "--stop", str(T_OFF)]
-    record = main_job.cosimulate(main_job.scenario(main_job.parse(args)), step)
-    result = main_job.measure.transient(record, T_OFF)
+    record, _ = main_job.cosimulate(main_job.scenario(main_job.parse(args)), step, derivatives=False)
+    result = measure.transient(record, T_OFF)
     result["run_up"] = run_up_time(record.column("t"), record.column("omega"))
     result["I_peak"] = float(np.abs(record.column("drive_I_s")).max())
     return result

@@ -26,9 +26,9 @@ def runs(request):
     motor = request.param
     case = cosim_study.case(motor, 0.2, T_OFF, STOP)
     return {
-        "monolithic": cosim_study.measures(cosim_study.monolithic(motor, 0.2, t_off=T_OFF, stop=STOP), T_OFF),
-        "fmpy": cosim_study.measures(main_job.cosimulate(case, STEP_NS * 1e-9), T_OFF),
-        "libcosim": cosim_study.measures(libcosim_run.run(STEP_NS, STOP, case["screen"], case["motor"]), T_OFF),
+        "monolithic": cosim_study.monolithic(motor, 0.2, t_off=T_OFF, stop=STOP),
+        "fmpy": main_job.summary(main_job.cosimulate(case, STEP_NS * 1e-9)[0], T_OFF),
+        "libcosim": main_job.summary(libcosim_run.run(STEP_NS, STOP, case["screen"], case["motor"]), T_OFF),
     }
 
 

@@ -23,6 +23,10 @@ TOLERANCES = {
     # The feed elements fly a few millimetres above the sieve.
     **{f"y_{i}{j}": 1e-4 for i in range(1, 5) for j in range(1, 5)},
     **{f"y_sieve{j}": 3e-5 for j in range(1, 5)},
+    # The running measures: amplitudes and maxima as the displacements, means as their quantities.
+    **{q: 3e-5 for q in ("A_x", "A_y", "A_x_rev", "A_y_rev", "x_max", "y_max", "alpha_max", "x_max_since",
+                         "y_max_since", "alpha_max_since")},
+    "omega_mean": 1e-1, "v_transport_mean": 5e-3,
 }
 
 

@@ -1,15 +1,18 @@
 //! The monolithic reference of the co-simulations: the drive inside the screen's own
 //! integrator (no communication step), from the rest state through start-up, switch-off and
 //! coasting to the first reversal of the vibrator. Writes a CSV to stdout with the columns of
-//! `scripts/master.py`'s records, sampled every `--sample` seconds.
+//! `scripts/master.py`'s records, sampled every `--sample` seconds; with `--summary`, instead,
+//! one JSON object of the screen's running measures (the FMU's own): read at `t_off` (steady
+//! state over the 2 s before, start-up maxima) and at the end (coasting maxima, coasting time).
 //!
 //! ```text
 //! monolithic [--drive kloss|dq] [--feed F] [--unbalance 11|20] [--t-off S] [--t-ramp S]
-//!            [--t-dc S] [--stop S] [--sample S]
+//!            [--t-dc S] [--stop S] [--sample S] [--summary]
 //! ```
 
 use drives::{Kloss, Program};
 use screen_model::coupled::CoupledRun;
+use screen_model::measure::running::Measured;
 use screen_model::{Outputs, Params, Settings, Simulator};
 use std::error::Error;
 use std::io::{BufWriter, Write};
@@ -38,6 +41,13 @@ impl Run {
         Ok(())
     }
 
+    fn measures(&self) -> Measured {
+        match self {
+            Run::Kloss { sim, .. } => sim.measures(),
+            Run::Dq(run) => run.measures(),
+        }
+    }
+
     /// The screen's outputs and the drive moment, N·m.
     fn sample(&self) -> (Outputs, f64) {
         match self {
@@ -48,6 +58,25 @@ impl Run {
             Run::Dq(run) => run.outputs(),
         }
     }
+}
+
+/// The summary figures of `scripts/main.py` as JSON, under its names.
+fn json(at_off: &Measured, end: &Measured, coasting_time: f64) -> String {
+    let figures = [
+        ("A_x", at_off.a_x),
+        ("A_y", at_off.a_y),
+        ("omega", at_off.omega),
+        ("v_transport", at_off.v_transport),
+        ("x_start_up", at_off.max[0]),
+        ("y_start_up", at_off.max[1]),
+        ("alpha_start_up", at_off.max[2]),
+        ("x_coasting", end.max_since[0]),
+        ("y_coasting", end.max_since[1]),
+        ("alpha_coasting", end.max_since[2]),
+        ("coasting_time", coasting_time),
+    ];
+    let fields: Vec<String> = figures.iter().map(|(name, v)| format!("\"{name}\": {v}")).collect();
+    format!("{{{}}}", fields.join(", "))
 }
 
 fn value(args: &[String], name: &str, default: f64) -> Result<f64, Box<dyn Error>> {
@@ -70,7 +99,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         ..MotorParams::default()
     };
     let (stop, sample) = (value(&args, "--stop", motor.t_off + 120.0)?, value(&args, "--sample", 5e-4)?);
-    let settings = Settings::default();
+    // The second maxima count from the switch-off: the coasting maxima.
+    let settings = Settings { t_since: motor.t_off, ..Settings::default() };
+    let summary = args.iter().any(|a| a == "--summary");
     let program = motor.program();
     program.validate()?;
     // The screen's integrator carries the single cage's four fluxes; the double cage runs
@@ -87,16 +118,25 @@ fn main() -> Result<(), Box<dyn Error>> {
         Some(other) => return Err(format!("--drive: kloss or dq, not {other}").into()),
     };
     let mut out = BufWriter::new(std::io::stdout().lock());
-    writeln!(out, "t,M,x,y,alpha,phi,omega,v_transport,x_layer1,x_layer2,x_layer3,x_layer4")?;
+    if !summary {
+        writeln!(out, "t,M,x,y,alpha,phi,omega,v_transport,x_layer1,x_layer2,x_layer3,x_layer4")?;
+    }
+    let (mut at_off, mut last_t) = (run.measures(), 0.0);
     let steps = (stop / sample).round() as u64;
     let mut sense = 0.0;
     for k in 0..=steps {
         // The sample instant, not the integrator's accumulated time, so that t_off is hit exactly.
         let t = k as f64 * sample;
+        last_t = t;
         let (o, m) = run.sample();
         let l = o.layer_x;
         let row = [t, m, o.x, o.y, o.alpha, o.phi, o.omega, o.transport_velocity, l[0], l[1], l[2], l[3]];
-        writeln!(out, "{}", row.map(|v| v.to_string()).join(","))?;
+        if !summary {
+            writeln!(out, "{}", row.map(|v| v.to_string()).join(","))?;
+        }
+        if t <= motor.t_off {
+            at_off = run.measures();
+        }
         if t >= motor.t_off {
             // Coasting ends where the vibrator first turns back.
             if sense == 0.0 {
@@ -108,6 +148,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         if k < steps {
             run.advance(sample)?;
         }
+    }
+    if summary {
+        writeln!(out, "{}", json(&at_off, &run.measures(), last_t - motor.t_off))?;
     }
     Ok(())
 }

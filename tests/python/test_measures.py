@@ -1,0 +1,50 @@
+"""The screen's running measures, read through fmpy, are the measures of scripts/measure.py
+(MODEL.md, "Scenarios and how results are measured") taken from the same run sampled every
+0.5 ms: the amplitudes per revolution and the mean speed and transport velocity over the last
+2 s, and the maxima of the deviations from rest since the start and since t_since."""
+
+import sys
+
+import numpy as np
+import pytest
+from conftest import ROOT
+
+sys.path.insert(0, str(ROOT / "scripts"))
+import master  # noqa: E402
+import measure  # noqa: E402
+
+STOP, T_SINCE, STEP = 6.0, 4.0, 5e-4
+
+
+@pytest.fixture(scope="module")
+def record(fmu_path):
+    screen = master.Slave(fmu_path, "screen", {"t_since": T_SINCE})
+    try:
+        return master.run(screen, master.kloss(), STOP, STEP)
+    finally:
+        screen.close()
+
+
+def test_the_window_measures_are_those_of_the_sampled_run(record):
+    sampled = measure.steady(record, 2.0)
+    # The layers' mean displacement, as the FMU takes it.
+    t = record.column("t")
+    feed = np.mean([record.column(f"x_layer{i}") for i in range(1, 5)], axis=0)
+    window = t >= STOP - 2.0 - 1e-9
+    v = (feed[window][-1] - feed[window][0]) / 2.0
+    phi = record.column("phi")[window]
+    omega = (phi[-1] - phi[0]) / 2.0
+    last = lambda name: record.column(name)[-1]  # noqa: E731
+    for name, expected in (("A_x", sampled["A_x"]), ("A_y", sampled["A_y"]), ("omega_mean", omega),
+                           ("v_transport_mean", v)):
+        assert last(name) == pytest.approx(expected, rel=5e-3), name
+    assert last("omega_mean") == pytest.approx(sampled["omega"], rel=5e-3)
+
+
+def test_the_maxima_are_those_of_the_sampled_run(record):
+    t = record.column("t")
+    for q in ("x", "y", "alpha"):
+        deviation = np.abs(record.column(q) - record.column(q)[0])
+        assert record.column(f"{q}_max")[-1] == pytest.approx(deviation.max(), rel=5e-3), q
+        assert record.column(f"{q}_max_since")[-1] == pytest.approx(deviation[t >= T_SINCE].max(), rel=5e-3), q
+    assert record.column("y_max")[-1] > record.column("y_max_since")[-1], "the start-up's resonance is larger"
