@@ -38,8 +38,11 @@ FMU = ROOT / "target" / "fmu"
 # drive_model of the motor FMU: the Kloss law, the single-cage dq model, the double-cage dq model.
 MOTOR_CODES = {"kloss": 1, "dq": 2, "double-cage": 3}
 PAPER_CASES = [(m_n, feed) for m_n in (11, 20) for feed in (0.001, 0.1, 0.2, 0.3, 0.4)]
-# The communication step of each drive model (README, "The communication step"), s.
-STEPS = {"kloss": 1e-2, "dq": 5e-3}
+# The communication step (README, "The communication step"), s, and the finer step over
+# FINE_FOR seconds after each switching instant of the supply program, where the dq model's
+# electrical transients (50 Hz at switch-on and off, the jolt of DC injection) are.
+STEP = 1e-2
+FINE_STEP, FINE_FOR = 1e-3, 0.5
 # What each named scenario changes in the motor's start values.
 NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 10.0, "U_dc": 40.0}}
 
@@ -54,7 +57,8 @@ def parse(argv):
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
     p.add_argument("--t-off", type=float, default=15.0, help="supply off, s")
     p.add_argument("--stop", type=float, default=120.0, help="latest stop time, s")
-    p.add_argument("--step", type=float, help="communication step, s (default: 10 ms for the Kloss law, 5 ms for the dq model)")
+    p.add_argument("--step", type=float, help="communication step throughout, s (default: 10 ms, and 1 ms for 0.5 s "
+                   "after each switching of the supply)")
     p.add_argument("--hold", action="store_true", help="hold the inputs over a step (no output derivatives)")
     p.add_argument("--out", type=Path, default=ROOT / "out", help="folder for the CSV and the PNG")
     return p.parse_args(argv)
@@ -96,15 +100,24 @@ def progress_bar(stop):
     return show
 
 
-def cosimulate(case, step, progress=None, derivatives=True):
+def switching_instants(motor):
+    """When the supply program of the motor's start values switches, s."""
+    t_off = motor["t_off"]
+    t_dc = motor.get("t_dc", 0.0)
+    return [motor.get("t_on", 0.0), t_off] + ([t_off + t_dc] if t_dc > 0 else [])
+
+
+def cosimulate(case, step, progress=None, derivatives=True, fine=False):
     """The two FMUs from rest to the first reversal after switch-off (or the stop time), and
-    the wall time of the co-simulation loop alone, s."""
+    the wall time of the co-simulation loop alone, s. With `fine`, the coupling takes FINE_STEP
+    after each switching instant of the supply."""
     screen = master.Slave(str(FMU / "SuspendedScreen.fmu"), "screen", case["screen"])
     motor = master.Slave(str(FMU / "InductionMotor.fmu"), "motor", case["motor"])
+    points = master.grid(case["stop"], step, *((FINE_STEP, switching_instants(case["motor"]), FINE_FOR) if fine else ()))
     try:
         clock = time.perf_counter()
         record = master.run(screen, motor, case["stop"], step, case["motor"]["t_off"], progress=progress,
-                            derivatives=derivatives)
+                            derivatives=derivatives, points=points)
         return record, time.perf_counter() - clock
     finally:
         screen.close()
@@ -199,9 +212,9 @@ def main(argv=None):
     case = scenario(args)
     t_off = case["motor"]["t_off"]
     motor_name = [k for k, v in MOTOR_CODES.items() if v == case["motor"]["drive_model"]][0]
-    step = args.step or STEPS[motor_name]
+    step = args.step or STEP
     derivatives = not args.hold
-    record, wall = cosimulate(case, step, progress_bar(case["stop"]), derivatives)
+    record, wall = cosimulate(case, step, progress_bar(case["stop"]), derivatives, fine=args.step is None)
     print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
@@ -212,14 +225,15 @@ def main(argv=None):
     print(f"wrote {csv_path} and {png_path}")
     simulated = record.column("t")[-1]
     coupling = "extrapolated with output derivatives" if derivatives else "held"
+    fine = f" ({FINE_STEP:g} s for {FINE_FOR:g} s after each supply switching)" if args.step is None else ""
     print(f"{title}; simulated {simulated:.2f} s in {wall:.2f} s wall of the co-simulation loop "
-          f"(real-time factor {simulated / wall:.0f}), step {step:g} s, inputs {coupling}")
+          f"(real-time factor {simulated / wall:.0f}), step {step:g} s{fine}, inputs {coupling}")
     report(s, t_off)
     changed = {k for k in ("t_ramp", "t_dc") if case["motor"].get(k, 0) > 0}
     if changed:
         plain = {**case, "motor": {k: v for k, v in case["motor"].items() if k not in changed}}
         print("reference run without " + " and ".join(changed) + " ...", file=sys.stderr)
-        compare(s, summary(cosimulate(plain, step, derivatives=derivatives)[0], t_off),
+        compare(s, summary(cosimulate(plain, step, derivatives=derivatives, fine=args.step is None)[0], t_off),
                 {k: case["motor"][k] for k in changed})
 
 

@@ -130,12 +130,28 @@ SCREEN_MEASURES = ["A_x", "A_y", "A_x_rev", "A_y_rev", "omega_mean", "v_transpor
 DRIVE_OUTPUTS = ["M", "I_s", "P_el", "M_peak", "I_s_peak"]
 
 
-def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False):
+def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
+    """Communication points from 0 to `stop_time`: every `step`, and every `fine_step` over
+    `fine_for` seconds from each instant of `fine_from` (where a drive's supply switches)."""
+    if fine_step is None:
+        return np.arange(int(round(stop_time / step)) + 1) * step
+    edges = sorted({0.0, stop_time} | {t for s in fine_from for t in (s, s + fine_for) if 0.0 < t < stop_time})
+    points = [0.0]
+    for a, b in zip(edges[:-1], edges[1:]):
+        fine = any(s <= a < s + fine_for for s in fine_from)
+        h = fine_step if fine else step
+        n = max(1, int(round((b - a) / h)))
+        points.extend(a + (b - a) * np.arange(1, n + 1) / n)
+    return np.array(points)
+
+
+def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False,
+        points=None):
     """Steps `screen` (a Slave) and `drive` (a Slave or a function (t, omega) -> M) to
-    `stop_time`, or until omega changes sign after `stop_when_reversed_after` seconds; with
-    `derivatives`, each FMU's inputs are extrapolated with the other's output derivative.
-    Returns a Record of time, M, the screen's outputs and measures and the drive's outputs (if
-    an FMU), every `every` communication points."""
+    `stop_time` every `step` (or over the communication `points`), or until omega changes sign
+    after `stop_when_reversed_after` seconds; with `derivatives`, each FMU's inputs are
+    extrapolated with the other's output derivative. Returns a Record of time, M, the screen's
+    outputs and measures and the drive's outputs (if an FMU), every `every` communication points."""
     names = SCREEN_OUTPUTS + [n for n in SCREEN_MEASURES if n in screen.vr]
     outputs, omega_port, m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
     omega_index = names.index("omega")
@@ -144,11 +160,12 @@ def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, 
     if is_fmu:
         drive_outputs, drive_omega, drive_m = drive.port(drive_names), drive.port(["omega"]), drive.port(["M"])
     record = Record(["t", "M"] + names + [f"drive_{n}" for n in drive_names])
-    n_steps = int(round(stop_time / step))
+    points = grid(stop_time, step) if points is None else points
+    n_steps = len(points) - 1
     values = outputs.get()
     sense = 0.0
     for k in range(n_steps + 1):
-        t = k * step
+        t = float(points[k])
         omega = values[omega_index]
         moment_rate = 0.0
         if is_fmu:
@@ -176,12 +193,13 @@ def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, 
         m_port.set([moment])
         if derivatives:
             m_port.set_derivatives([moment_rate])
-        screen.step(t, step)
+        h = float(points[k + 1]) - t
+        screen.step(t, h)
         if is_fmu:
-            drive.step(t, step)
+            drive.step(t, h)
         values = outputs.get()
         if progress is not None:
-            progress(t + step)
+            progress(t + h)
     return record
 
 

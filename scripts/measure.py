@@ -6,6 +6,12 @@ import numpy as np
 def amplitude_per_revolution(t, phi, v):
     """Median over complete vibrator revolutions of half the peak-to-peak of v, after
     subtracting the straight line through its values at each revolution's start and end."""
+    amplitudes = amplitudes_per_revolution(t, phi, v)
+    return float(np.median(amplitudes)) if amplitudes else float("nan")
+
+
+def amplitudes_per_revolution(t, phi, v):
+    """Half the peak-to-peak of v over each complete revolution, chord-detrended, in time order."""
     rev = np.floor(phi / (2 * np.pi))
     starts = np.nonzero(np.diff(rev))[0] + 1
     amplitudes = []
@@ -14,7 +20,7 @@ def amplitude_per_revolution(t, phi, v):
         line = vv[0] + (vv[-1] - vv[0]) * (tt - tt[0]) / (tt[-1] - tt[0])
         d = vv - line
         amplitudes.append(0.5 * (d.max() - d.min()))
-    return float(np.median(amplitudes)) if amplitudes else float("nan")
+    return amplitudes
 
 
 def steady(record, window, g=9.81, beta=np.radians(15.0)):
