@@ -5,7 +5,7 @@
 use crate::error::ScreenError;
 use crate::homes::{home, Home};
 use crate::variables::{Var, DESCRIPTION};
-use fmi2_export::{Description, Model, Reader, Unsupported, Writer};
+use fmi2_export::{Causality, Description, Model, Reader, Unsupported, Writer};
 use screen_model::measure::running::Measured;
 use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator};
 
@@ -195,7 +195,7 @@ impl Model for Screen {
         simulator.step(h, &self.values.inputs)?;
         // Interpolated inputs go on along their rates until set again (within their ranges).
         let inputs = &mut self.values.inputs;
-        for variable in DESCRIPTION.variables {
+        for variable in DESCRIPTION.variables.iter().filter(|v| v.causality == Causality::Input) {
             if let Home::Input { value, rate } = home(variable.var) {
                 let x = *value(inputs) + h * *rate(inputs);
                 *value(inputs) = x.clamp(variable.min, variable.max);
