@@ -166,7 +166,8 @@ impl Simulator {
     }
 
     /// Replaces the state (for tests and studies that start elsewhere than at rest): the modes
-    /// follow its rates, and the next step checks their forces.
+    /// follow its rates, and the next step checks their forces. The running measures go on
+    /// (their deviations from the rest state the simulator was built at).
     pub fn set_state(&mut self, y: State) {
         self.y = y;
         modes_from_rates(&self.model, &self.y, &mut self.modes);
