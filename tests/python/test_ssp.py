@@ -75,7 +75,8 @@ def test_fmpy_ssp_gives_the_results_of_the_fmpy_master(ssp):
     result = simulate_ssp(ssp, stop_time=STOP - STEP / 2, step_size=STEP, parameter_set=binding.parameterValues[0])
     # fmpy.ssp labels the outputs after a step with the step's start time.
     ssp_measures = measures(result["time"] + STEP, {q: result[f"screen.{q}"] for q in QUANTITIES})
-    record = main_job.cosimulate(start_values(case, STOP), STEP)
+    # fmpy.ssp holds the inputs over a step: the master without output derivatives.
+    record, _ = main_job.cosimulate(start_values(case, STOP), STEP, derivatives=False)
     master_measures = measures(record.column("t"), {q: record.column(q) for q in QUANTITIES})
     assert result["time"][-1] + STEP == pytest.approx(STOP) and record.column("t")[-1] == pytest.approx(STOP)
     for quantity, value in master_measures.items():
