@@ -1,15 +1,13 @@
 //! The scenarios of MODEL.md run natively, with the drive inside the integrator: steady
 //! state, start-up through resonance and coasting, and the first half-turn.
 
-use crate::measure::{amplitude_per_revolution, throw_coefficient, Sample};
+use crate::measure::running::WINDOW_TIME;
+use crate::measure::throw_coefficient;
 use crate::simulator::{ModelError, Simulator, StepError};
 use crate::{Params, Settings};
 
 /// A drive's moment at the vibrator speed `omega` while its supply is on, N·m.
 pub type Drive<'a> = &'a dyn Fn(f64) -> f64;
-
-/// Sampling interval of the records, s.
-const SAMPLE: f64 = 2.5e-4;
 
 #[derive(Debug)]
 pub enum ScenarioError {
@@ -61,35 +59,23 @@ pub struct Steady {
     pub rejected_per_second: f64,
 }
 
-/// Runs `duration` of the drive from rest; measures over the last `window` (MODEL.md: 12 s, 2 s).
-pub fn steady(
-    params: Params,
-    settings: Settings,
-    drive: Drive,
-    duration: f64,
-    window: f64,
-) -> Result<Steady, ScenarioError> {
+/// Runs `duration` of the drive from rest; measures over the last 2 s (MODEL.md: 12 s, 2 s)
+/// with the simulator's running measures, and counts the integrator's work over that window.
+pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64) -> Result<Steady, ScenarioError> {
+    let window = WINDOW_TIME;
     let mut sim = Simulator::new(params, settings)?;
     let driven = |_: f64, omega: f64| drive(omega);
-    // The integrator's own work is counted over a window of uninterrupted steady operation
-    // before the measured one (sampling restarts the integrator at every sample).
-    sim.step_driven(duration - 2.0 * window, driven)?;
+    sim.step_driven(duration - window, driven)?;
     let work_before = sim.stats();
     sim.step_driven(window, driven)?;
     let work = sim.stats();
-    let layers_before = sim.outputs().layer_x;
-    let samples = record(&mut sim, window, &driven)?;
-    let layers_after = sim.outputs().layer_x;
-    let a_x = amplitude_per_revolution(&samples, |s| s.x);
-    let a_y = amplitude_per_revolution(&samples, |s| s.y);
-    let omega = samples.iter().map(|s| s.omega).sum::<f64>() / samples.len() as f64;
-    let v_transport = (0..4).map(|i| (layers_after[i] - layers_before[i]) / window).sum::<f64>() / 4.0;
+    let m = sim.measures();
     Ok(Steady {
-        a_x,
-        a_y,
-        omega,
-        k_p: throw_coefficient(a_y, omega, params.g, params.beta),
-        v_transport,
+        a_x: m.a_x,
+        a_y: m.a_y,
+        omega: m.omega,
+        k_p: throw_coefficient(m.a_y, m.omega, params.g, params.beta),
+        v_transport: m.v_transport,
         rhs_per_second: (work.rhs_evals - work_before.rhs_evals) as f64 / window,
         events_per_second: (work.events - work_before.events) as f64 / window,
         locating_per_second: (work.locating - work_before.locating) as f64 / window,
@@ -97,24 +83,6 @@ pub fn steady(
         steps_per_second: (work.steps - work_before.steps) as f64 / window,
         rejected_per_second: (work.rejected - work_before.rejected) as f64 / window,
     })
-}
-
-/// Samples the motion every [`SAMPLE`] over `span`.
-fn record(sim: &mut Simulator, span: f64, drive: &dyn Fn(f64, f64) -> f64) -> Result<Vec<Sample>, StepError> {
-    let n = (span / SAMPLE).round() as usize;
-    let mut out = Vec::with_capacity(n + 1);
-    out.push(sample(sim));
-    for _ in 0..n {
-        sim.step_driven(SAMPLE, drive)?;
-        out.push(sample(sim));
-    }
-    Ok(out)
-}
-
-fn sample(sim: &Simulator) -> Sample {
-    let y = sim.state();
-    use crate::state::*;
-    Sample { t: sim.time(), x: y[X], y: y[Y], alpha: y[ALPHA], phi: y[PHI], omega: y[PHI + RATE] }
 }
 
 /// Start-up through resonance, switch-off and coasting to the first reversal of the vibrator.

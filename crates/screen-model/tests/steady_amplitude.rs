@@ -44,7 +44,7 @@ fn amplitudes_match_the_linear_response_and_the_paper() {
     let drive = |omega: f64| kloss.moment(omega);
     for (mut p, paper) in [(Params::throw_3_2(), (0.0027, 0.0028)), (Params::throw_5_4(), (0.0048, 0.0049))] {
         p.feed_ratio = 0.001;
-        let s = steady(p, Settings::default(), &drive, 12.0, 2.0).unwrap();
+        let s = steady(p, Settings::default(), &drive, 12.0).unwrap();
         let (lin_x, lin_y) = linear_response(&p, s.omega);
         let rel = |a: f64, b: f64| (a - b).abs() / b;
         println!(

@@ -86,7 +86,7 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
     let clock = Instant::now();
     match command {
         "steady" => {
-            let s = steady(o.params, o.settings, &drive, 12.0, 2.0)?;
+            let s = steady(o.params, o.settings, &drive, 12.0)?;
             println!("m_n = {} kg, feed = {}", o.params.m_n, o.params.feed_ratio);
             println!(
                 "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
@@ -110,7 +110,7 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             for (m_n, feed, ax, ay, v) in PAPER {
                 let mut p = if m_n > 15.0 { Params::throw_5_4() } else { Params::throw_3_2() };
                 p.feed_ratio = feed;
-                let s = steady(p, o.settings, &drive, 12.0, 2.0)?;
+                let s = steady(p, o.settings, &drive, 12.0)?;
                 let paper_v = v.map_or("–".to_string(), |v| format!("{v:.3}"));
                 println!(
                     "| {m_n} | {feed} | {:.5} | {ax} | {:.5} | {ay} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",

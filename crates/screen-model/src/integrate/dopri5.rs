@@ -74,7 +74,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
 
     /// Advances `(t, y)` to exactly `t_end`, switching `modes` at every located event. After
     /// each accepted step `[t, t + h]`, cut at `end` by an event or not, `observe(self, t, h,
-    /// end)` may read the step's dense output ([`dense_at`](Self::dense_at)).
+    /// end)` may read the step's dense output ([`dense_value`](Self::dense_value)).
     pub fn advance<S: Hybrid<N, G>>(
         &mut self,
         sys: &S,
@@ -126,7 +126,6 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
                     continue;
                 }
             }
-            self.prepare_dense(h);
             observe(self, *t, h, if last { t_end } else { *t + h });
             *t = if last { t_end } else { *t + h };
             y.copy_from_slice(&self.y_new);
@@ -260,9 +259,17 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         }
     }
 
-    /// The state at `t + theta·h` of the last accepted step `[t, t + h]` on its dense output.
-    pub fn dense_at(&self, theta: f64, out: &mut [f64; N]) {
-        interpolate(&self.dense, theta, out);
+    /// Component `i` of the state at `t + theta·h` of the last accepted step `[t, t + h]` on
+    /// its dense output: the continuous extension of that component alone, so that an observer
+    /// of a few components pays for those.
+    pub fn dense_value(&self, h: f64, theta: f64, i: usize) -> f64 {
+        let y0 = self.dense[0][i];
+        let dy = self.y_new[i] - y0;
+        let bspl = h * self.k[0][i] - dy;
+        let d3 = dy - h * self.k[6][i] - bspl;
+        let d4 = h * D.iter().zip(&self.k).map(|(w, k)| w * k[i]).sum::<f64>();
+        let t1 = 1.0 - theta;
+        y0 + theta * (dy + t1 * (bspl + theta * (d3 + t1 * d4)))
     }
 
     /// The state at `t + theta·h` on the dense output and its switching functions, all of them

@@ -12,6 +12,8 @@ use crate::state::*;
 pub const SAMPLE: f64 = 2.5e-4;
 /// The window of the steady measures, in samples (2 s).
 const WINDOW: u64 = 8000;
+/// The window of the steady measures, s.
+pub const WINDOW_TIME: f64 = WINDOW as f64 * SAMPLE;
 /// The speed and the feed's position are kept every `TRACK_EVERY` samples (2.5 ms) over the
 /// window, and interpolated linearly in between.
 const TRACK_EVERY: u64 = 10;
@@ -30,8 +32,13 @@ struct Point {
 
 impl Point {
     fn of(y: &[f64]) -> Self {
-        let feed = (0..LAYERS).map(|i| y[x_layer(i)]).sum::<f64>() / LAYERS as f64;
-        Point { x: y[X], y: y[Y], alpha: y[ALPHA], phi: y[PHI], feed }
+        Point::from_values(|i| y[i])
+    }
+
+    /// The point from the values of the state's components, by index.
+    fn from_values(v: impl Fn(usize) -> f64) -> Self {
+        let feed = (0..LAYERS).map(|i| v(x_layer(i))).sum::<f64>() / LAYERS as f64;
+        Point { x: v(X), y: v(Y), alpha: v(ALPHA), phi: v(PHI), feed }
     }
 
     fn deviation(&self, rest: &Point) -> [f64; 3] {
@@ -108,12 +115,10 @@ impl Measures {
     /// Takes the samples the accepted step of `integrator` covers, from its dense output over
     /// `[t, t + h]` up to `end`.
     pub fn observe<const NN: usize, const G: usize>(&mut self, integrator: &Dopri5<NN, G>, t: f64, h: f64, end: f64) {
-        let mut y = [0.0; NN];
         // A grid instant a rounding error past the step's end is the end.
         while self.next_time() <= end + 1e-9 * SAMPLE {
             let theta = ((self.next_time() - t) / h).clamp(0.0, (end - t) / h);
-            integrator.dense_at(theta, &mut y);
-            self.push(&y);
+            self.take(self.last + 1, Point::from_values(|i| integrator.dense_value(h, theta, i)));
         }
     }
 
