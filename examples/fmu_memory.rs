@@ -1,7 +1,7 @@
 //! Drives an unpacked FMU's library through its C API, for the memory checks of
 //! `scripts/valgrind`: `cycles N` makes N instantiate/initialize/step/free cycles of any FMU
 //! (start values, one step of 1 ms, every other instance terminated first); `transient T_ON
-//! T_END` co-simulates the Kloss drive of MODEL.md (synchronous speed 104.72 rad/s, breakdown
+//! T_END` co-simulates the Kloss drive of docs/model.md (synchronous speed 104.72 rad/s, breakdown
 //! moment 60 N·m at slip 0.25, negative sense) with the screen (input M, output omega) from
 //! rest, switched off at T_ON and coasting to T_END, at a communication step of 1 ms. The
 //! moment and the speed form an algebraic loop broken with a zero-order hold (the speed at t_k
@@ -118,7 +118,7 @@ fn initialized(fmi: &Fmi, guid: &CString, callbacks: &Callbacks) -> Component {
     }
 }
 
-/// The Kloss moment at shaft speed `omega` (MODEL.md, drive models 1), N·m.
+/// The Kloss moment at shaft speed `omega` (docs/model.md, "Drives"), N·m.
 fn kloss(omega: f64) -> f64 {
     let (omega_s, m_k, s_k) = (-104.72, -60.0, 0.25);
     let s = (omega_s - omega) / omega_s;

@@ -200,7 +200,7 @@
       <Real unit="m"/>
     </ScalarVariable>
 
-    <!-- parameters of the machine (MODEL.md, Parameters and defaults; case "throw 3.2") -->
+    <!-- parameters of the machine (docs/model.md, "Parameters and defaults"; case "throw 3.2") -->
     <ScalarVariable name="m_o" valueReference="100" causality="parameter" variability="fixed" description="m_o: mass of the body (riddle) without the unbalance">
       <Real unit="kg" start="400"/>
     </ScalarVariable>

@@ -1,5 +1,5 @@
 """The static torque-speed curves of the three drive models in one plot: the Kloss
-characteristic of MODEL.md and the equivalent circuits of the single-cage and the double-cage dq
+characteristic of docs/model.md and the equivalent circuits of the single-cage and the double-cage dq
 motor, with the data-sheet points of the 4A112MA6 (crates/drives/README.md).
 
     python scripts/drive_curves.py      (writes docs/figures/drive-curves.png)
@@ -28,7 +28,7 @@ def main():
     rows = list(csv.DictReader(io.StringIO(out)))
     speed = [-float(r["omega"]) for r in rows]
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.plot(speed, [-float(r["M_kloss"]) for r in rows], label="Kloss (MODEL.md defaults)")
+    ax.plot(speed, [-float(r["M_kloss"]) for r in rows], label="Kloss (docs/model.md defaults)")
     ax.plot(speed, [-float(r["M_single"]) for r in rows], label="dq, single cage (equivalent circuit)")
     ax.plot(speed, [-float(r["M_double"]) for r in rows], label="dq, double cage (equivalent circuit, default)")
     ax.plot([0.0, OMEGA_N], [2.0 * M_N, M_N], "ko", label="data sheet: starting and rated moment")

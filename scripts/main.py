@@ -51,7 +51,7 @@ def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
     p.add_argument("--motor", choices=list(MOTOR_CODES), default="double-cage",
-                   help="drive model of the motor FMU: kloss (MODEL.md's characteristic), dq (single cage), "
+                   help="drive model of the motor FMU: kloss (docs/model.md's characteristic), dq (single cage), "
                         "double-cage (the data sheet's starting moment)")
     p.add_argument("--feed", type=float, default=0.2, help="feed mass / m_o")
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
@@ -83,7 +83,7 @@ def scenario(args):
     # The screen's second maxima count from the switch-off: the coasting maxima.
     screen = {"feed_ratio": feed, "m_n": m_n, "t_since": motor["t_off"]}
     if m_n > 15:
-        screen["J_cn"] = 0.15  # MODEL.md: the 20 kg unbalance's central inertia
+        screen["J_cn"] = 0.15  # docs/model.md: the 20 kg unbalance's central inertia
     screen.update(extra["screen"])
     motor.update(extra["motor"])
     return {"screen": screen, "motor": motor, "stop": float(extra.get("stop", args.stop))}

@@ -204,7 +204,7 @@ def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, 
 
 
 def kloss(omega_s=-104.72, m_k=-60.0, s_k=0.25, t_off=None):
-    """The static Kloss characteristic of MODEL.md as a Python drive, off after `t_off`."""
+    """The static Kloss characteristic of docs/model.md as a Python drive, off after `t_off`."""
 
     def moment(t, omega):
         if t_off is not None and t >= t_off:

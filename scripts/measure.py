@@ -1,4 +1,4 @@
-"""The measurements of MODEL.md ("Scenarios and how results are measured") on a Record."""
+"""The measurements of docs/model.md ("Measurements") on a Record."""
 
 import numpy as np
 

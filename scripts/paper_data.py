@@ -1,4 +1,4 @@
-"""The numbers the paper reports (as restated in MODEL.md, "What the paper reports"), by case."""
+"""The numbers the paper reports (its steady table and Tables 1–3), by case."""
 
 FEEDS = [0.001, 0.1, 0.2, 0.3, 0.4]  # feed mass / m_o; 0.001 stands for "no feed" (0 %)
 UNBALANCES = [11.0, 20.0]  # m_n, kg: throw 3.2 and 5.4

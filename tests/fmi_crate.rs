@@ -10,7 +10,7 @@ use std::path::PathBuf;
 const H: f64 = 1e-3;
 const STEPS: usize = 1000;
 
-/// The Kloss characteristic of MODEL.md with its defaults (negative drive sense).
+/// The Kloss characteristic of docs/model.md with its defaults (negative drive sense).
 fn kloss(omega: f64) -> f64 {
     drives::Kloss::default().moment(omega)
 }

@@ -1,4 +1,4 @@
-//! The steady state of the model core under the Kloss drive (MODEL.md, "Steady state"): the
+//! The steady state of the model core under the Kloss drive (docs/model.md, "Measurements"): the
 //! reference that the Python co-simulation of the FMU must reach. This test keeps
 //! `tests/python/data/steady_core.csv` equal to what the core computes.
 
@@ -10,7 +10,7 @@ const H: f64 = 1e-3;
 const END: f64 = 12.0;
 const WINDOW: f64 = 2.0;
 
-/// The Kloss characteristic of MODEL.md with its defaults (negative drive sense).
+/// The Kloss characteristic of docs/model.md with its defaults (negative drive sense).
 fn kloss(omega: f64) -> f64 {
     drives::Kloss::default().moment(omega)
 }
@@ -78,6 +78,6 @@ fn the_reference_is_the_cores_steady_state() {
     let same = stored.len() == computed.len()
         && stored.iter().zip(&computed).all(|((q, s), (name, c))| q == name && (s - c).abs() <= 1e-6 * c.abs());
     assert!(same, "{} differs from the core; the core gives:\n{csv}", reference_path().display());
-    // MODEL.md's check for throw 3.2 at 20 % feed: amplitudes near 2.6 mm.
+    // docs/model.md's check for throw 3.2 at 20 % feed: amplitudes near 2.6 mm.
     assert!((0.0015..0.004).contains(&computed[1].1) && (0.0015..0.004).contains(&computed[2].1), "{csv}");
 }

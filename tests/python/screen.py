@@ -1,4 +1,4 @@
-"""The Kloss drive of MODEL.md and the core's steady state, for the co-simulation tests; the
+"""The Kloss drive of docs/model.md and the core's steady state, for the co-simulation tests; the
 amplitude measurement is the one of scripts/measure.py."""
 
 import sys

@@ -1,6 +1,6 @@
 """The InductionMotor FMU through fmpy: its packaging passes fmpy's checks; at a held speed the
 single-cage dq model settles on the static curve of its own equivalent circuit (computed here,
-independently of the Rust code); the Kloss model is MODEL.md's characteristic; the single cage's
+independently of the Rust code); the Kloss model is docs/model.md's characteristic; the single cage's
 breakdown moment is the data sheet's; the double cage (the default) meets the data sheet."""
 
 import math

@@ -1,5 +1,5 @@
 //! Prints the static torque–speed curves of the three drive models as CSV: the Kloss
-//! characteristic of MODEL.md and the equivalent circuits of the single and the double cage.
+//! characteristic of docs/model.md and the equivalent circuits of the single and the double cage.
 
 use drives::{steady, DoubleCage, Kloss, Machine, Mains};
 

@@ -1,5 +1,5 @@
-//! The fifth-order induction-machine model in the stationary (αβ) frame, MODEL.md "Drive
-//! models", 2.: the flux linkages of the stator and of each rotor circuit are the states; the
+//! The fifth-order induction-machine model in the stationary (αβ) frame, docs/model.md,
+//! "Drives": the flux linkages of the stator and of each rotor circuit are the states; the
 //! shaft speed `omega` is an input. One model for the single and the double cage
 //! ([`Circuit`]): they differ only in their rotor circuits.
 //!

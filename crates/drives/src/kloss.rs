@@ -1,4 +1,4 @@
-//! The static (Kloss) characteristic of MODEL.md, "Drive models", 1., under a supply program.
+//! The static (Kloss) characteristic of docs/model.md, "Drives", 1., under a supply program.
 
 use crate::{require_positive, BrakeCurve, DcBraking, Machine, ParamError, Phase, Sense};
 
@@ -30,7 +30,7 @@ pub struct Kloss {
 }
 
 impl Default for Kloss {
-    /// MODEL.md's defaults; the braking law is the default machine's at the default `U_dc`.
+    /// docs/model.md's defaults; the braking law is the default machine's at the default `U_dc`.
     fn default() -> Self {
         Kloss {
             omega_s: 104.72,

@@ -27,7 +27,7 @@ use std::fmt;
 pub enum Sense {
     /// `omega_s > 0`: the drive turns `phi` increasing.
     Positive,
-    /// `omega_s < 0`: the drive turns `phi` decreasing (MODEL.md's default).
+    /// `omega_s < 0`: the drive turns `phi` decreasing (docs/model.md's default).
     #[default]
     Negative,
 }

@@ -84,7 +84,7 @@ fn breakdown_moment_matches_the_data_sheet() {
     let (s_k, m_k) = steady::breakdown(&machine, &mains);
     let sheet = cat.breakdown_ratio * cat.m_n();
     assert!((m_k.abs() / sheet - 1.0).abs() < 0.10, "M_k = {m_k}, data sheet {sheet}");
-    // Close to the Kloss defaults of MODEL.md.
+    // Close to the Kloss defaults of docs/model.md.
     let kloss = Kloss::default();
     assert!((m_k.abs() / kloss.m_k - 1.0).abs() < 0.12 && (s_k / kloss.s_k - 1.0).abs() < 0.2);
 }

@@ -65,10 +65,10 @@
     <ScalarVariable name="P_el" valueReference="4" causality="output" variability="continuous" description="P_el: electrical power drawn from the supply (dq model); for the Kloss model the air-gap power M times the field speed">
       <Real unit="W"/>
     </ScalarVariable>
-    <ScalarVariable name="drive_model" valueReference="100" causality="parameter" variability="fixed" description="drive model: 1 kloss, the static characteristic M = 2·M_k·s·s_k/(s² + s_k²) (MODEL.md, Drive models, 1.); 2 dq, the fifth-order induction machine in the stationary frame with a single-cage rotor (R_s … p); 3 double cage, the dq machine with a double-cage rotor that meets the data sheet's starting moment (double_R_s … double_p; the default)">
+    <ScalarVariable name="drive_model" valueReference="100" causality="parameter" variability="fixed" description="drive model: 1 kloss, the static characteristic M = 2·M_k·s·s_k/(s² + s_k²) (docs/model.md, Drives); 2 dq, the fifth-order induction machine in the stationary frame with a single-cage rotor (R_s … p); 3 double cage, the dq machine with a double-cage rotor that meets the data sheet's starting moment (double_R_s … double_p; the default)">
       <Integer start="3" min="1" max="3"/>
     </ScalarVariable>
-    <ScalarVariable name="sense" valueReference="101" causality="parameter" variability="fixed" description="drive sense: -1 negative, the field turns with phi decreasing (MODEL.md's default); 1 positive (0 is rejected)">
+    <ScalarVariable name="sense" valueReference="101" causality="parameter" variability="fixed" description="drive sense: -1 negative, the field turns with phi decreasing (docs/model.md's default); 1 positive (0 is rejected)">
       <Integer start="-1" min="-1" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="t_on" valueReference="110" causality="parameter" variability="fixed" description="t_on: switch-on time of the supply">

@@ -234,7 +234,7 @@ mod tests {
     fn start_values_are_the_drive_crates_defaults() {
         assert_eq!(started().params, Params::default());
         let p = Params::default();
-        assert_eq!(p.kloss_law(), drives::Kloss::default(), "MODEL.md's Kloss law, braking at the default U_dc");
+        assert_eq!(p.kloss_law(), drives::Kloss::default(), "docs/model.md's Kloss law, braking at the default U_dc");
         assert_eq!(p.supply(), drives::Mains::default());
         assert_eq!(p.machine, drives::Machine::default());
         assert_eq!(p.double_cage, drives::DoubleCage::default());

@@ -1,4 +1,4 @@
-//! The parameters of the FMU, under the symbols of MODEL.md, and where each variable of the
+//! The parameters of the FMU, under the symbols of docs/model.md, and where each variable of the
 //! modelDescription lives. The match in [`home`] is exhaustive: a variable added to the XML
 //! without a home here does not compile.
 

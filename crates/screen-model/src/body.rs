@@ -1,5 +1,5 @@
 //! Body and vibrator: paper eq. 2a–2f with the interaction forces `P_x`, `P_y` eliminated
-//! (MODEL.md, "Body and vibrator"), in the form `A·qdd = b` for `qdd = (xdd, ydd, alphadd, phidd)`.
+//! (docs/model.md, "Body and vibrator"), in the form `A·qdd = b` for `qdd = (xdd, ydd, alphadd, phidd)`.
 
 use nalgebra::{Matrix4, Vector4};
 

@@ -1,8 +1,9 @@
-//! The suspended vibrating screen with its layered feed: the model of MODEL.md (the paper
+//! The suspended vibrating screen with its layered feed: the model of docs/model.md (the paper
 //! "Feed material influence on the dynamics of the suspended screen"), its rest state, and
 //! integrators that resolve the contacts, friction and rope hysteresis exactly.
 //!
-//! Where each equation lives:
+//! Where each equation lives (`docs/model.md` states each with its number, its form and its
+//! home, function by function):
 //! - eq. 2a–2f (body and vibrator, `P_x`, `P_y` eliminated): [`body`]
 //! - eq. 2g (bearing), eq. 6 (rope hysteresis), eq. 12–17 (impact law, friction), each law
 //!   with its modes, switching functions and transitions: [`laws`]

@@ -1,4 +1,4 @@
-//! The modes of the non-smooth laws, held fixed within a step (INTEGRATOR.md, "Modes").
+//! The modes of the non-smooth laws, held fixed within a step (docs/model.md, "Modes").
 //!
 //! Beside the branches of the literal `sgn` laws, a contact can be *stuck* (a plastic
 //! contact at rest holds its penetration with a force between `R²·kc·d` and `kc·d`) and a
@@ -136,7 +136,7 @@ impl Modes {
 }
 
 /// Index layout of the switching functions: each mode has functions that stay positive
-/// while it holds (INTEGRATOR.md, "Events").
+/// while it holds (docs/model.md, "Switching functions").
 pub const fn g_contact(j: usize, c: usize, which: usize) -> usize {
     2 * (LAYERS * j + c) + which
 }

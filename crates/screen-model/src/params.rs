@@ -1,4 +1,4 @@
-//! The machine's parameters (MODEL.md, "Parameters and defaults"), validated once.
+//! The machine's parameters (docs/model.md, "Parameters and defaults"), validated once.
 
 use std::fmt;
 

@@ -1,4 +1,4 @@
-//! The rest state of the loaded machine (MODEL.md, "the rest state"): rates zero, the
+//! The rest state of the loaded machine (docs/model.md, "Rest state"): rates zero, the
 //! unbalance hanging, the feed columns statically compressed and held by static friction,
 //! the body where ropes, feed and gravity balance.
 

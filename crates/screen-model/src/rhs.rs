@@ -76,8 +76,8 @@ impl Motion {
         Motion { pen, pen_rate, slip, ropes: ropes::kinematics(m, q, qd), rel: y[PHI + RATE] - y[ALPHA + RATE] }
     }
 
-    /// Fills the switching functions of the modes that the motion alone bounds (INTEGRATOR.md,
-    /// "Events"); those of stuck contacts, sticking interfaces and held ropes are left as
+    /// Fills the switching functions of the modes that the motion alone bounds (docs/model.md,
+    /// "Switching functions"); those of stuck contacts, sticking interfaces and held ropes are left as
     /// they are. True if any of those is in force.
     pub fn switching(&self, m: &Model, md: &Modes, g: &mut [f64; NG]) -> bool {
         let (ev, elastic) = (m.eps_v, m.elastic_contacts());

@@ -1,4 +1,4 @@
-//! The scenarios of MODEL.md run natively, with the drive inside the integrator: steady
+//! The scenarios of docs/model.md run natively, with the drive inside the integrator: steady
 //! state, start-up through resonance and coasting, and the first half-turn.
 
 use crate::measure::running::WINDOW_TIME;
@@ -59,7 +59,7 @@ pub struct Steady {
     pub rejected_per_second: f64,
 }
 
-/// Runs `duration` of the drive from rest; measures over the last 2 s (MODEL.md: 12 s, 2 s)
+/// Runs `duration` of the drive from rest; measures over the last 2 s (docs/model.md: 12 s, 2 s)
 /// with the simulator's running measures, and counts the integrator's work over that window.
 pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64) -> Result<Steady, ScenarioError> {
     let window = WINDOW_TIME;

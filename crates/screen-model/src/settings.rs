@@ -14,7 +14,7 @@ pub enum Method {
 /// Which form of the non-smooth laws the right-hand side applies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FrictionLaw {
-    /// Contacts that hold their penetration at rest and friction that sticks (MODEL.md).
+    /// Contacts that hold their penetration at rest and friction that sticks (docs/model.md).
     Stick,
     /// The paper's `sgn` laws taken literally (`sgn(0) = 0`): friction chatters instead of
     /// sticking. For comparison, with [`Method::Rk4`] only.

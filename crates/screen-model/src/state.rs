@@ -1,4 +1,4 @@
-//! The state vector: 48 physical numbers (MODEL.md, "State") and five energy accounts.
+//! The state vector: 48 physical numbers (docs/model.md, "Frames, coordinates and state") and five energy accounts.
 
 /// Number of feed layers (counted from the sieve up) and of feed columns.
 pub const LAYERS: usize = 4;

@@ -1,5 +1,4 @@
-//! Convergence of the integrators through the switches (MODEL.md, "Sign functions, friction
-//! and the rest state"; INTEGRATOR.md): the event-locating method resolves every contact,
+//! Convergence of the integrators through the switches (docs/model.md, "Modes"; docs/model.md): the event-locating method resolves every contact,
 //! friction and rope switch, so it converges with its tolerance; fixed-step RK4 steps across
 //! them and converges only to first order.
 

@@ -1,4 +1,4 @@
-//! Energy (MODEL.md; the energy test): without dissipation the mechanical energy
+//! Energy (docs/model.md, "Energy"): without dissipation the mechanical energy
 //! (kinetic, gravity, ropes, contact springs) is conserved; with every dissipation on, the
 //! drive's work equals the change of mechanical energy plus what the bearings, the rope
 //! hysteresis, the impacts and the friction dissipate, each accounted on its own.

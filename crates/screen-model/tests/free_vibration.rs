@@ -1,4 +1,4 @@
-//! Free vibration of the suspended body (MODEL.md, ropes eq. 6–11 and body eq. 2a–2c): with
+//! Free vibration of the suspended body (docs/model.md, ropes eq. 6–11 and body eq. 2a–2c): with
 //! the vibrator locked, no hysteresis and a negligible feed, small motions about the rest
 //! state are those of the linearised suspension, three undamped modes.
 

@@ -1,4 +1,4 @@
-//! Body and vibrator (MODEL.md, "Body and vibrator"; paper eq. 2a–2f): the mass matrix of the
+//! Body and vibrator (docs/model.md, "Body and vibrator"; paper eq. 2a–2f): the mass matrix of the
 //! eliminated system and the accelerations it gives, checked against the paper's equations
 //! with the interaction force `P_x`, `P_y` recovered.
 
@@ -56,7 +56,7 @@ fn sgn(v: f64) -> f64 {
     }
 }
 
-/// Forces on the body of the literal laws, written out from MODEL.md (eq. 6–17) independently
+/// Forces on the body of the literal laws, written out from docs/model.md (eq. 6–17) independently
 /// of the model's code: rope components `S_ix`, `S_iy`, bearing `M_o`, feed `F0_j`, `T0_j`.
 struct PaperForces {
     s_x: [f64; 2],

@@ -1,5 +1,4 @@
-//! The rest state of the loaded machine (MODEL.md, "Sign functions, friction and the rest
-//! state"): rates zero, the unbalance hanging, the feed statically compressed and held by
+//! The rest state of the loaded machine (docs/model.md, "Rest state"): rates zero, the unbalance hanging, the feed statically compressed and held by
 //! static friction. With no drive moment the machine must stay in it.
 
 mod common;
@@ -72,7 +71,7 @@ fn rest_state_is_a_balance() {
     }
 }
 
-/// The rest holds whatever communication step a co-simulation master sends (the issue's range,
+/// The rest holds whatever communication step a co-simulation master sends (the range of
 /// 1e-5 s to 1 s): the integrator reaches each communication point exactly, without a step
 /// that rounding has left shorter than time can resolve.
 #[test]

@@ -1,6 +1,5 @@
 //! The running measures do not depend on the communication step: read after steps of 1, 5 and
-//! 10 ms they agree with each other and with the batch measures of MODEL.md ("Scenarios and
-//! how results are measured") taken from the same run sampled every 0.5 ms.
+//! 10 ms they agree with each other and with the batch measures of docs/model.md ("Measurements") taken from the same run sampled every 0.5 ms.
 
 mod common;
 

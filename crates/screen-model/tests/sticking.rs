@@ -1,4 +1,4 @@
-//! Coulomb friction that sticks (MODEL.md, "Sign functions, friction and the rest state";
+//! Coulomb friction that sticks (docs/model.md, "Modes";
 //! eq. 17, 19): a layer at rest relative to the sieve stays while the force that keeps it
 //! there is within `mu·F`; a sliding layer feels `mu·F` against its slip, so on a resting
 //! sieve it accelerates with `g·(sin(beta) − mu·cos(beta)·sgn(slip))`.

@@ -1,5 +1,5 @@
-//! Runs the scenarios of MODEL.md natively, with the Kloss drive inside the integrator, and
-//! prints what MODEL.md measures.
+//! Runs the scenarios of docs/model.md natively, with the Kloss drive inside the integrator, and
+//! prints what docs/model.md measures.
 //!
 //! ```text
 //! screen-run steady    [--unbalance 11|20] [--feed F] [method]

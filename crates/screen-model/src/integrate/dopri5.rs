@@ -1,4 +1,4 @@
-//! Dormand–Prince 5(4) with event location (INTEGRATOR.md): modes held within a step; the
+//! Dormand–Prince 5(4) with event location (docs/model.md, "Integration"): modes held within a step; the
 //! switching functions are checked at the step's interior stages and its end; the earliest
 //! crossing is located on the dense output, the step is cut there and the modes switched.
 

@@ -1,4 +1,4 @@
-//! How results are measured (MODEL.md, "Scenarios and how results are measured"): the
+//! How results are measured (docs/model.md, "Measurements"): the
 //! amplitudes per revolution ([`revolutions`]), fed sample by sample both by the batch
 //! measure below and by the simulator's running measures ([`running`]).
 

@@ -1,4 +1,4 @@
-//! Amplitudes per vibrator revolution (MODEL.md, "Scenarios and how results are measured"),
+//! Amplitudes per vibrator revolution (docs/model.md, "Measurements"),
 //! computed as the samples arrive: the one implementation behind the batch measure and the
 //! running measures of the simulator.
 

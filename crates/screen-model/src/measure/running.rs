@@ -1,6 +1,6 @@
 //! The running measures of a simulation: sampled on a fixed grid of time from the
 //! integrator's dense output, so that they do not depend on the communication step, and
-//! readable at any instant. They are those of MODEL.md ("Scenarios and how results are
+//! readable at any instant. They are those of docs/model.md ("Scenarios and how results are
 //! measured") over the last [`WINDOW`] before the last sample, and the maxima of the
 //! deviations from the rest state since the start and since a given time.
 

@@ -7,12 +7,12 @@ use drives::Kloss;
 use screen_model::state::*;
 use screen_model::{Params, Settings, Simulator};
 
-/// The Kloss drive of MODEL.md at its defaults (negative sense): `M(omega)`, N·m.
+/// The Kloss drive of docs/model.md at its defaults (negative sense): `M(omega)`, N·m.
 pub fn kloss(omega: f64) -> f64 {
     Kloss::default().moment(omega)
 }
 
-/// The machine without dissipation (MODEL.md, "Energy" test of the issue): level riddle and
+/// The machine without dissipation (docs/model.md, "Energy"): level riddle and
 /// no friction (`beta = 0`, `mu = 0`), no rope hysteresis, no bearing resistance, elastic
 /// contacts (`R = 1`).
 pub fn conservative(feed_ratio: f64) -> Params {
