@@ -146,13 +146,14 @@ def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
 
 
 def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False,
-        points=None):
+        points=None, extra=(), stop_when=None):
     """Steps `screen` (a Slave) and `drive` (a Slave or a function (t, omega) -> M) to
     `stop_time` every `step` (or over the communication `points`), or until omega changes sign
-    after `stop_when_reversed_after` seconds; with `derivatives`, each FMU's inputs are
-    extrapolated with the other's output derivative. Returns a Record of time, M, the screen's
-    outputs and measures and the drive's outputs (if an FMU), every `every` communication points."""
-    names = SCREEN_OUTPUTS + [n for n in SCREEN_MEASURES if n in screen.vr]
+    after `stop_when_reversed_after` seconds, or until `stop_when(row)` is true for a row (a dict
+    of the screen's values by name); with `derivatives`, each FMU's inputs are extrapolated with
+    the other's output derivative. Returns a Record of time, M, the screen's outputs, measures
+    and `extra` outputs and the drive's outputs (if an FMU), every `every` communication points."""
+    names = SCREEN_OUTPUTS + [n for n in SCREEN_MEASURES if n in screen.vr] + list(extra)
     outputs, omega_port, m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
     omega_index = names.index("omega")
     is_fmu = isinstance(drive, Slave)
@@ -188,6 +189,10 @@ def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, 
                 if k % every:
                     record.rows.append([t, moment] + values + drive_values)
                 break
+        if stop_when is not None and stop_when(dict(zip(names, values))):
+            if k % every:
+                record.rows.append([t, moment] + values + drive_values)
+            break
         if k == n_steps:
             break
         m_port.set([moment])

@@ -2,30 +2,39 @@
 through the SuspendedScreen FMU (fmpy) with the Kloss drive in the loop. They run on Dask
 workers: nothing here touches the report, and each returns plain numbers (and short traces).
 
-The co-simulation loop is the one of `master.run` (Jacobi coupling with a zero-order hold:
-the drive reads omega(t_k), both hold their inputs over [t_k, t_k + h]); it is written out
-here so that extra outputs (the feed's load on the sieve) are sampled and so that a half-turn
-trial can stop as soon as its outcome is known.
+Every case is a co-simulation on `master.run`: the screen and the InductionMotor FMU with its
+Kloss law (drive_model 1), each input extrapolated with the other FMU's output derivative
+(d omega/dt, dM/dt), at the communication step of scripts/main.py. The figures are the
+screen's own measures, sampled inside the FMU from its dense output whatever the step; only
+the feed's flights (and the column figures' traces) are read from samples, taken every
+FINE_STEP over the steady window.
 """
 
+import functools
 import hashlib
 import math
 import os
 import tempfile
 
 import numpy as np
+from fmpy import read_model_description
 
 import master
-import measure
 
-STEP = 1e-3  # communication step, s (as scripts/main.py)
-OUTPUTS = ["x", "y", "alpha", "phi", "omega", "F_sieve", "x_layer1", "x_layer2", "x_layer3", "x_layer4"]
+# The communication step, and the finer one for FINE_FOR s after each switching of the supply
+# (the start and the switch-off), as scripts/main.py.
+STEP = 1e-2
+FINE_STEP, FINE_FOR = 1e-3, 0.5
+# the steady window [10, 12] s, sampled every FINE_STEP for the feed's load on the sieve
+STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
 COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
 J_CN_20 = 0.15  # MODEL.md: the 20 kg case needs J_cn = 0.15 kg·m²
-DEFAULT_DRIVE = {"omega_s": 104.72, "m_k": 60.0, "s_k": 0.25, "sense": -1}
 MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # MODEL.md: the "increased resistance" of Table 3
+KLOSS = 1  # the motor FMU's drive_model of the Kloss law
+# a spec's drive keys -> the motor FMU's parameters
+DRIVE_PARAMETERS = {"omega_s": "omega_s", "m_k": "M_k", "s_k": "s_k", "sense": "sense"}
 
 _FMU_FILES = {}
 
@@ -36,15 +45,22 @@ def fmu_file(fmu):
         return str(fmu)
     key = hashlib.sha256(fmu).hexdigest()
     if key not in _FMU_FILES or not os.path.exists(_FMU_FILES[key]):
-        fd, path = tempfile.mkstemp(suffix=".fmu", prefix="screen-")
+        fd, path = tempfile.mkstemp(suffix=".fmu", prefix="repro-")
         with os.fdopen(fd, "wb") as f:
             f.write(fmu)
         _FMU_FILES[key] = path
     return _FMU_FILES[key]
 
 
-def start_values(spec):
-    """FMU start values of a spec: unbalance, feed and any overridden parameters."""
+@functools.lru_cache(maxsize=None)
+def default(path, name):
+    """The start value of a variable in the FMU's modelDescription."""
+    v = next(v for v in read_model_description(path).modelVariables if v.name == name)
+    return float(v.start)
+
+
+def start_values(spec, screen_fmu):
+    """Screen start values of a spec: unbalance, feed and any overridden parameters."""
     m_n = float(spec["m_n"])
     start = {"m_n": m_n, "feed_ratio": float(spec["feed"])}
     if m_n > 15.0:
@@ -52,87 +68,60 @@ def start_values(spec):
     for name, value in spec.get("params", {}).items():
         start[name] = value
     if "J_cn_scale" in spec.get("scale", {}):
-        start["J_cn"] = start.get("J_cn", 0.123) * spec["scale"]["J_cn_scale"]
+        start["J_cn"] = start.get("J_cn", default(screen_fmu, "J_cn")) * spec["scale"]["J_cn_scale"]
     return start
 
 
-def drive_of(spec, t_off=None):
-    d = dict(DEFAULT_DRIVE, **spec.get("drive", {}))
-    sense = float(d["sense"])
-    return master.kloss(omega_s=sense * d["omega_s"], m_k=sense * d["m_k"], s_k=d["s_k"], t_off=t_off)
+def drive_sense(spec, motor_fmu):
+    return float(spec.get("drive", {}).get("sense", default(motor_fmu, "sense")))
 
 
-def simulate(fmu, spec, stop, t_off=None, record_from=0.0, every=1, reversal_after=None, extra=(), rest=None):
-    """Kloss drive and screen from the rest state to `stop` (or to the first sign change of
-    omega after `reversal_after`). Returns (names, rows) sampled every `every` steps from
-    `record_from`, and running maxima of |q - q0| before and after t_off. `extra` outputs are
-    sampled after OUTPUTS; a dict `rest` gets every output's value in the rest state."""
-    screen = master.Slave(fmu_file(fmu), "screen", start_values(spec))
-    drive = drive_of(spec, t_off)
-    outputs = OUTPUTS + list(extra)
-    refs = screen.refs(outputs)
-    m_ref = screen.refs(["M"])
-    i_omega = OUTPUTS.index("omega")
-    idx = [OUTPUTS.index(n) for n in ("x", "y", "alpha")]
-    values = screen.get(refs)
-    if rest is not None:
-        rest.update(zip(outputs, (float(v) for v in values)))
-    q0 = np.array([values[i] for i in idx])
-    dev = {"start_up": np.zeros(3), "coasting": np.zeros(3)}
-    rows = []
-    sense = 0.0
-    t_end = None
-    n = int(round(stop / STEP))
-    for k in range(n + 1):
-        t = k * STEP
-        omega = values[i_omega]
-        moment = drive(t, omega)
-        phase = "coasting" if (t_off is not None and t >= t_off) else "start_up"
-        d = np.abs(np.array([values[i] for i in idx]) - q0)
-        dev[phase] = np.maximum(dev[phase], d)
-        if t >= record_from - 1e-12 and k % every == 0:
-            rows.append([t, moment] + list(values))
-        if reversal_after is not None and t >= reversal_after:
-            if sense == 0.0:
-                sense = math.copysign(1.0, omega) if omega != 0.0 else 0.0
-            elif omega * sense <= 0.0:
-                t_end = t
-                break
-        if k == n:
-            t_end = t
-            break
-        screen.fmu.setReal(m_ref, [moment])
-        screen.step(t, STEP)
-        values = screen.get(refs)
-    screen.close()
-    return ["t", "M"] + outputs, rows, dev, t_end
+def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
+    """Kloss drive and screen from the rest state to `stop`, the supply off at `t_off` (from
+    when the screen's `*_max_since` count), on master.run with `options`: its Record."""
+    screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
+    screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
+    motor_start = {"drive_model": KLOSS, "t_off": t_off}
+    motor_start.update((DRIVE_PARAMETERS[k], v) for k, v in spec.get("drive", {}).items())
+    motor = master.Slave(motor_fmu, "motor", motor_start)
+    points = master.grid(stop, STEP, FINE_STEP, (0.0, t_off) + tuple(fine_from), FINE_FOR)
+    try:
+        return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
+    finally:
+        screen.close()
+        motor.close()
+
+
+def row_at(arr, t):
+    return arr[int(np.argmin(np.abs(arr[:, 0] - t)))]
+
+
+def window(names, row, g=9.81, beta=math.radians(15.0)):
+    """The screen's measures over the 2 s before `row`, and the throw number k_p of MODEL.md."""
+    a_y, omega = row[names.index("A_y")], row[names.index("omega_mean")]
+    return {"A_x": float(row[names.index("A_x")]), "A_y": float(a_y), "omega": float(omega),
+            "k_p": float(a_y * omega**2 / (g * math.cos(beta))),
+            "v_transport": float(row[names.index("v_transport_mean")])}
 
 
 def steady_case(spec, fmu):
     """Steady state (MODEL.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
     stop = float(spec.get("stop", 12.0))
-    rest = {}
-    extra = COLUMN_OUTPUTS if spec.get("trace") else ()
-    names, rows, _, _ = simulate(fmu, spec, stop, record_from=10.0 - 0.05, extra=extra, rest=rest)
-    record = master.Record(names, rows)
-    arr = record.array()
+    extra = ["F_sieve"] + (COLUMN_OUTPUTS if spec.get("trace") else [])
+    record = cosimulate(fmu, spec, stop, stop, fine_from=STEADY_FINE, extra=extra)
+    names, arr = record.names, record.array()
     t = arr[:, 0]
-    windows = []
-    end = 12.0
-    while end <= stop + 1e-9:
-        sel = (t >= end - 2.0 - 1e-9) & (t <= end + 1e-9)
-        windows.append(measure.steady(master.Record(names, arr[sel].tolist()), 2.0))
-        end += 2.0
-    out = {k: float(v) for k, v in windows[0].items()}
-    out["windows"] = [{k: float(v) for k, v in w.items()} for w in windows]
+    windows = [window(names, row_at(arr, end)) for end in np.arange(12.0, stop + 1e-9, 2.0)]
+    out = dict(windows[0])
+    out["windows"] = windows
     sel = (t >= 10.0 - 1e-9) & (t <= 12.0 + 1e-9)
     out.update(stroke_measures(arr[sel], names))
     if spec.get("trace"):
         keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
         out["trace"] = {n: arr[keep, names.index(n)].tolist()
                         for n in ("t", "x", "y", "alpha", "phi", "F_sieve") + tuple(COLUMN_OUTPUTS)}
-        out["trace_rest"] = {n: rest[n] for n in COLUMN_OUTPUTS}
+        out["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in COLUMN_OUTPUTS}
     return out
 
 
@@ -162,52 +151,47 @@ def stroke_measures(arr, names):
 
 
 def transient_case(spec, fmu):
-    """Start-up from rest, supply off at t_off, coasting to the first reversal of omega."""
+    """Start-up from rest, supply off at t_off, coasting to the first reversal of omega; the
+    start-up maxima as the screen reads them at t_off, the coasting maxima at the end."""
     t_off = float(spec["t_off"])
-    every = 10
-    names, rows, dev, t_end = simulate(
-        fmu, spec, t_off + 120.0, t_off=t_off, every=every, record_from=0.0, reversal_after=t_off
-    )
+    record = cosimulate(fmu, spec, t_off + 120.0, t_off, stop_when_reversed_after=t_off)
+    names, arr = record.names, record.array()
+    at_off, end = row_at(arr, t_off), arr[-1]
     out = {}
-    for i, q in enumerate(("x", "y", "alpha")):
-        out[f"{q}_start_up"] = float(dev["start_up"][i])
-        out[f"{q}_coasting"] = float(dev["coasting"][i])
-    out["coasting_time"] = float(t_end - t_off)
+    for q in ("x", "y", "alpha"):
+        out[f"{q}_start_up"] = float(at_off[names.index(f"{q}_max")])
+        out[f"{q}_coasting"] = float(end[names.index(f"{q}_max_since")])
+    out["coasting_time"] = float(end[0] - t_off)
     if spec.get("trace"):
-        arr = np.array(rows)
         out["trace"] = {"t": arr[:, 0].tolist(), "omega": arr[:, names.index("omega")].tolist()}
     return out
 
 
 def half_turn_trial(fmu, spec, moment, sense):
     """Does a constant moment (of the drive's sense) lift the unbalance over the top within
-    10 s? Stops as soon as omega reverses: with a constant moment no later swing gets further."""
-    screen = master.Slave(fmu_file(fmu), "screen", start_values(spec))
-    refs = screen.refs(["phi", "omega"])
-    screen.fmu.setReal(screen.refs(["M"]), [sense * moment])
-    beta = float(spec.get("params", {}).get("beta", np.radians(15.0)))
-    n = int(round(10.0 / STEP))
-    moved = False
-    ok = False
-    for k in range(n):
-        screen.step(k * STEP, STEP)
-        phi, omega = screen.get(refs)
+    10 s? Stops as soon as omega reverses (or the constant resistance M_r holds the rotor):
+    with a constant moment no later swing gets further."""
+    screen_fmu = fmu_file(fmu[0])
+    screen = master.Slave(screen_fmu, "screen", start_values(spec, screen_fmu))
+    beta = float(spec.get("params", {}).get("beta", default(screen_fmu, "beta")))
+
+    def over_the_top(row):
         # the unbalance hangs at phi + beta = -pi/2; the top is -3pi/2 (negative sense) or +pi/2
-        if (sense < 0 and phi + beta <= -1.5 * np.pi) or (sense > 0 and phi + beta >= 0.5 * np.pi):
-            ok = True
-            break
-        if sense * omega > 1e-4:
-            moved = True
-        elif moved:
-            break  # reversed, or held by the constant resistance M_r: it gets no further
-    screen.close()
-    return ok
+        phi = row["phi"] + beta
+        return phi <= -1.5 * np.pi if sense < 0 else phi >= 0.5 * np.pi
+
+    try:
+        record = master.run(screen, lambda t, omega: sense * moment, 10.0, STEP, stop_when_reversed_after=0.0,
+                            derivatives=True, stop_when=over_the_top)
+    finally:
+        screen.close()
+    return bool(over_the_top({"phi": record.rows[-1][record.names.index("phi")]}))
 
 
 def half_turn_case(spec, fmu):
     """The minimal constant moment for the first half-turn, by bisection to `tol` N·m."""
     m_n = float(spec["m_n"])
-    sense = float(dict(DEFAULT_DRIVE, **spec.get("drive", {}))["sense"])
+    sense = drive_sense(spec, fmu_file(fmu[1]))
     weight = m_n * 9.81 * 0.1
     tol = float(spec.get("tol", 0.01))
     lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(spec.get("params", {}).get("M_r", 0.0)) + 0.5
@@ -236,6 +220,5 @@ def run_task(spec, fmu):
     if kind == "half_turn":
         return half_turn_case(spec, fmu)
     if kind == "half_turn_trial":
-        sense = float(dict(DEFAULT_DRIVE, **spec.get("drive", {}))["sense"])
-        return half_turn_trial(fmu, spec, float(spec["moment"]), sense)
+        return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(spec, fmu_file(fmu[1])))
     raise ValueError(kind)
