@@ -4,7 +4,8 @@ workers: nothing here touches the report, and each returns plain numbers (and sh
 
 Every case is a co-simulation on `master.run`: the screen and the InductionMotor FMU with its
 Kloss law (drive_model 1), each input extrapolated with the other FMU's output derivative
-(d omega/dt, dM/dt), at the communication step of scripts/main.py. The figures are the
+(d omega/dt, dM/dt), at the communication step of scripts/main.py; a half-turn trial (a
+constant moment, no drive FMU) steps at FINE_STEP to stop in time. The figures are the
 screen's own measures, sampled inside the FMU from its dense output whatever the step; only
 the feed's flights (and the column figures' traces) are read from samples, taken every
 FINE_STEP over the steady window.
@@ -180,9 +181,23 @@ def half_turn_trial(fmu, spec, moment, sense):
         phi = row["phi"] + beta
         return phi <= -1.5 * np.pi if sense < 0 else phi >= 0.5 * np.pi
 
+    moved = []
+
+    def decided(row):
+        # once moving, the swing ends when omega falls to (about) zero: reversed, or held by M_r
+        # (then the bearing's stick-slip keeps omega near zero without reversing it)
+        if over_the_top(row):
+            return True
+        if sense * row["omega"] > 1e-4:
+            moved.append(True)
+            return False
+        return bool(moved)
+
     try:
-        record = master.run(screen, lambda t, omega: sense * moment, 10.0, STEP, stop_when_reversed_after=0.0,
-                            derivatives=True, stop_when=over_the_top)
+        # a constant moment couples nothing: the step only sets how often the outcome is looked
+        # at, fine enough to stop before the rotor sticks (a long step into the bearing's stick
+        # can take the FMU minutes)
+        record = master.run(screen, lambda t, omega: sense * moment, 10.0, FINE_STEP, stop_when=decided)
     finally:
         screen.close()
     return bool(over_the_top({"phi": record.rows[-1][record.names.index("phi")]}))

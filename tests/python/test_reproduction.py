@@ -34,8 +34,15 @@ def test_reduced_reproduction(fmu_path, tmp_path):
     assert abs(m / paper.HALF_TURN[11.0][0.4] - 1) < 0.03, m
 
     # the coasting time of the one transient, within the band of its scatter
-    t = a["transient"][(11.0, 0.4)]["coasting_time"]["mean"]
+    transient = a["transient"][(11.0, 0.4)]
+    t = transient["coasting_time"]["mean"]
     assert abs(t / paper.TRANSIENT[11.0][0.4][1][3] - 1) < COASTING_BAND, t
+
+    # its start-up maxima (the screen's own, read at the switch-off) within 7 % of Table 1 in x
+    # and y; in alpha the model stays far below the paper (docs/paper-reproduction.md)
+    start_up = paper.TRANSIENT[11.0][0.4][0]
+    for i, q in enumerate(("x", "y")):
+        assert abs(transient[f"{q}_start_up"]["mean"] / start_up[i] - 1) < 0.07, (q, transient[f"{q}_start_up"])
 
     # the ordering statements of conclusions 1, 4 and 5 that this set can decide; conclusion 2
     # needs transients with and without feed (the full run decides it)
