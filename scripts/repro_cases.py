@@ -31,8 +31,8 @@ STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
 COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
-J_CN_20 = 0.15  # MODEL.md: the 20 kg case needs J_cn = 0.15 kg·m²
-MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # MODEL.md: the "increased resistance" of Table 3
+J_CN_20 = 0.15  # docs/model.md: the 20 kg case needs J_cn = 0.15 kg·m²
+MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # docs/model.md: the "increased resistance" of Table 3
 KLOSS = 1  # the motor FMU's drive_model of the Kloss law
 # a spec's drive keys -> the motor FMU's parameters
 DRIVE_PARAMETERS = {"omega_s": "omega_s", "m_k": "M_k", "s_k": "s_k", "sense": "sense"}
@@ -98,7 +98,7 @@ def row_at(arr, t):
 
 
 def window(names, row, g=9.81, beta=math.radians(15.0)):
-    """The screen's measures over the 2 s before `row`, and the throw number k_p of MODEL.md."""
+    """The screen's measures over the 2 s before `row`, and the throw number k_p of docs/model.md."""
     a_y, omega = row[names.index("A_y")], row[names.index("omega_mean")]
     return {"A_x": float(row[names.index("A_x")]), "A_y": float(a_y), "omega": float(omega),
             "k_p": float(a_y * omega**2 / (g * math.cos(beta))),
@@ -106,7 +106,7 @@ def window(names, row, g=9.81, beta=math.radians(15.0)):
 
 
 def steady_case(spec, fmu):
-    """Steady state (MODEL.md): 12 s from rest, measured over [10, 12] s; the run goes on to
+    """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
     stop = float(spec.get("stop", 12.0))
     extra = ["F_sieve"] + (COLUMN_OUTPUTS if spec.get("trace") else [])

@@ -43,7 +43,7 @@ STEADY_STOP = 20.0  # steady runs go on past 12 s for the window-to-window scatt
 BETA0 = math.radians(15.0)
 C0 = 2.3e-4
 PSI0 = 0.1
-P_COLUMNS = (-0.9, -0.3, 0.3, 0.9)  # p_j = (-d2, -d1, d1, d2) of MODEL.md, defaults
+P_COLUMNS = (-0.9, -0.3, 0.3, 0.9)  # p_j = (-d2, -d1, d1, d2) of docs/model.md, defaults
 
 # --- the plan ------------------------------------------------------------------------------
 
@@ -91,7 +91,7 @@ def main_specs(reduced):
     return specs
 
 
-# The parameters MODEL.md had to choose, each moved both ways (the drive sense: reversed).
+# The parameters docs/model.md had to choose, each moved both ways (the drive sense: reversed).
 PERTURBATIONS = [
     ("beta", "beta = 13°", {"params": {"beta": math.radians(13.0)}}),
     ("beta", "beta = 17°", {"params": {"beta": math.radians(17.0)}}),
@@ -586,16 +586,16 @@ def report(a, sens, calib, made, meta):
              "comes from that run.")
     L.append("")
     L.append("Each case is a co-simulation of `target/fmu/SuspendedScreen.fmu` through fmpy with the Kloss drive of "
-             "MODEL.md in the loop (`target/fmu/InductionMotor.fmu`, drive_model = 1) on `master.run` of "
+             "docs/model.md in the loop (`target/fmu/InductionMotor.fmu`, drive_model = 1) on `master.run` of "
              f"`scripts/master.py`: communication step {1e3 * rc.STEP:g} ms, {1e3 * rc.FINE_STEP:g} ms for "
              f"{rc.FINE_FOR:g} s after the start and the switch-off, each FMU's input extrapolated with the other's "
              "output derivative, from the loaded machine's rest state. \"No feed\" (0 %) is feed_ratio = 0.001. "
-             "The measurements are those of MODEL.md (\"Scenarios and how results are measured\"), read from the "
+             "The measurements are those of docs/model.md (\"Scenarios and how results are measured\"), read from the "
              "screen's own outputs (A_x, A_y, omega_mean, v_transport_mean, the maxima since the start and since "
              "the switch-off), which it samples every 0.25 ms from its integrator's dense output whatever the "
              f"communication step; the feed's flights from its load on the sieve, sampled every "
              f"{1e3 * rc.FINE_STEP:g} ms over the steady window. Defaults of "
-             "MODEL.md throughout (beta = 15°, psi = 0.1, c = 2.3e-4 N·m·s², J_cn = 0.123 / 0.15 kg·m², negative "
+             "docs/model.md throughout (beta = 15°, psi = 0.1, c = 2.3e-4 N·m·s², J_cn = 0.123 / 0.15 kg·m², negative "
              "drive sense); the sensitivity and calibration sections change them only for their own runs.")
     L.append("")
     # steady
@@ -621,7 +621,7 @@ def report(a, sens, calib, made, meta):
     L.append("## Transient resonance (Tables 1 and 2)")
     L.append("")
     n_ens = max((t["coasting_time"]["n"] for t in a["transient"].values()), default=0)
-    L.append(f"Start-up from rest, supply off, coasting to the first reversal of omega. MODEL.md: the slow end of "
+    L.append(f"Start-up from rest, supply off, coasting to the first reversal of omega. docs/model.md: the slow end of "
              f"coasting is chaotic, so every transient case runs over an ensemble of {n_ens} switch-off times "
              f"({', '.join(f'{t:g}' for t in (T_OFFS if n_ens > 1 else [15.0]))} s); the table gives the ensemble mean, "
              "its standard deviation (±) and the difference of the mean from the paper. Start-up maxima do not depend "
@@ -656,7 +656,7 @@ def report(a, sens, calib, made, meta):
     L.append("")
     L.append("A constant moment in the drive's sense from the rest state; success when phi + beta reaches −3π/2 within "
              "10 s; a trial stops when omega reverses (or the constant resistance holds the rotor). Bisection to "
-             "0.01 N·m; the value given is the smallest moment found to succeed. The rigid-base bound of MODEL.md "
+             "0.01 N·m; the value given is the smallest moment found to succeed. The rigid-base bound of docs/model.md "
              "without resistance is 0.7246·m_n·g·e: 7.82 and 14.22 N·m.")
     L.append("")
     L.append("| feed | 11 kg paper | 11 kg, M_r = 0 | 11 kg, M_r = 0.2 | diff | 20 kg paper | 20 kg, M_r = 0 | 20 kg, M_r = 0.3 | diff |")
@@ -745,7 +745,7 @@ def report(a, sens, calib, made, meta):
         L.append("")
         L.append(f"Best: iterate {best} (beta = {u[0]:.2f}°, c = {C0 * math.exp(u[1]):.3g} N·m·s², psi = {u[2]:.3f}), "
                  f"weighted cost {history[best][2]:.1f} against {history[0][2]:.1f} with the defaults. The defaults of "
-                 "MODEL.md and the FMU are left as they are.")
+                 "docs/model.md and the FMU are left as they are.")
         L.append("")
     return "\n".join(L) + "\n"
 
@@ -764,7 +764,7 @@ DISAGREEMENT = {
        "constants and J_cn, which the paper does not give (see the sensitivity section).",
     2: "the y maxima of coasting are those of the slow passage through the suspension's resonances; the feed's damping "
        "there depends on the impact law's plastic contact and on psi, neither checked against the paper's numbers.",
-    3: "the coasting time is set by the bearing constant c and the rotor inertia, both chosen (MODEL.md), and its last "
+    3: "the coasting time is set by the bearing constant c and the rotor inertia, both chosen (docs/model.md), and its last "
        "phase is chaotic (the ensemble scatter is given).",
     4: "—",
     5: "the paper's amplitudes have two significant digits: a 4 % difference between two of them is one unit in "

@@ -9,7 +9,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 import paper_data as paper  # noqa: E402
 import reproduce  # noqa: E402
 
-# The coasting time is chaotic (MODEL.md): over the full run's ensemble of switch-off times
+# The coasting time is chaotic (docs/model.md): over the full run's ensemble of switch-off times
 # (docs/paper-reproduction.md, Table 1) it scatters by a few seconds; a single run is checked
 # against the paper within this relative band.
 COASTING_BAND = 0.2
