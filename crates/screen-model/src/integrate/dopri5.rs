@@ -245,31 +245,28 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
 
     /// Coefficients of the continuous extension over the accepted step.
     fn prepare_dense(&mut self, h: f64) {
-        let mut d = [0.0; N];
-        for (w, k) in D.iter().zip(&self.k) {
-            axpy(&mut d, *w, k);
-        }
         for i in 0..N {
-            let dy = self.y_new[i] - self.dense[0][i];
-            let bspl = h * self.k[0][i] - dy;
-            self.dense[1][i] = dy;
-            self.dense[2][i] = bspl;
-            self.dense[3][i] = dy - h * self.k[6][i] - bspl;
-            self.dense[4][i] = h * d[i];
+            let c = self.coefficients(h, i);
+            for (row, v) in self.dense[1..].iter_mut().zip(&c[1..]) {
+                row[i] = *v;
+            }
         }
+    }
+
+    /// The coefficients of the continuous extension of component `i` over the accepted step.
+    fn coefficients(&self, h: f64, i: usize) -> [f64; 5] {
+        let y0 = self.dense[0][i];
+        let dy = self.y_new[i] - y0;
+        let bspl = h * self.k[0][i] - dy;
+        let d4 = h * D.iter().zip(&self.k).map(|(w, k)| w * k[i]).sum::<f64>();
+        [y0, dy, bspl, dy - h * self.k[6][i] - bspl, d4]
     }
 
     /// Component `i` of the state at `t + theta·h` of the last accepted step `[t, t + h]` on
     /// its dense output: the continuous extension of that component alone, so that an observer
     /// of a few components pays for those.
     pub fn dense_value(&self, h: f64, theta: f64, i: usize) -> f64 {
-        let y0 = self.dense[0][i];
-        let dy = self.y_new[i] - y0;
-        let bspl = h * self.k[0][i] - dy;
-        let d3 = dy - h * self.k[6][i] - bspl;
-        let d4 = h * D.iter().zip(&self.k).map(|(w, k)| w * k[i]).sum::<f64>();
-        let t1 = 1.0 - theta;
-        y0 + theta * (dy + t1 * (bspl + theta * (d3 + t1 * d4)))
+        extension(&self.coefficients(h, i), theta)
     }
 
     /// The state at `t + theta·h` on the dense output and its switching functions, all of them
@@ -297,8 +294,13 @@ fn axpy<const N: usize>(acc: &mut [f64; N], a: f64, k: &[f64; N]) {
 
 /// The continuous extension with coefficients `d` at `theta` of its step.
 fn interpolate<const N: usize>(d: &[[f64; N]; 5], theta: f64, out: &mut [f64; N]) {
-    let t1 = 1.0 - theta;
     for i in 0..N {
-        out[i] = d[0][i] + theta * (d[1][i] + t1 * (d[2][i] + theta * (d[3][i] + t1 * d[4][i])));
+        out[i] = extension(&[d[0][i], d[1][i], d[2][i], d[3][i], d[4][i]], theta);
     }
+}
+
+/// The 4th-order continuous extension with coefficients `c` at `theta` of its step.
+fn extension(c: &[f64; 5], theta: f64) -> f64 {
+    let t1 = 1.0 - theta;
+    c[0] + theta * (c[1] + t1 * (c[2] + theta * (c[3] + t1 * c[4])))
 }
