@@ -7,7 +7,7 @@
   modelName="SuspendedScreen"
   guid="@GUID@"
   description="Suspended vibrating screen with a layered feed: a riddle on two ropes with springs, driven by an unbalanced vibrator; four feed layers of four columns on the sieve with impact contacts and stick-slip friction"
-  version="0.2.0"
+  version="0.3.0"
   generationTool="suspended-screen build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -213,8 +213,8 @@
     <ScalarVariable name="e" valueReference="103" causality="parameter" variability="fixed" description="e: eccentricity of the unbalance">
       <Real unit="m" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="J_cn" valueReference="104" causality="parameter" variability="fixed" description="J_cn: central moment of inertia of the unbalance with rotor and coupling (assumed: 0.09 + 0.3 m_n e^2)">
-      <Real unit="kg.m2" start="0.123"/>
+    <ScalarVariable name="J_cn" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="J_cn: central moment of inertia of the unbalance with rotor and coupling, J_rotor + 0.3 m_n e^2 (0.123 at 11 kg, 0.15 at 20 kg)">
+      <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="H_o" valueReference="105" causality="parameter" variability="fixed" description="H_o: height of the vibrator axis above the mass centre c_o">
       <Real unit="m" start="0.1"/>
@@ -329,6 +329,11 @@
     <ScalarVariable name="alpha_max_since" valueReference="71" causality="output" variability="continuous" initial="calculated" description="largest |alpha - alpha0| since t_since">
       <Real unit="rad"/>
     </ScalarVariable>
+
+    <!-- parameters added after the first release (value references continue after the highest) -->
+    <ScalarVariable name="J_rotor" valueReference="206" causality="parameter" variability="fixed" description="J_rotor: moment of inertia of the motor's rotor and the coupling, reduced to the vibrator shaft (assumed; sets J_cn)">
+      <Real unit="kg.m2" start="0.09"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -400,7 +405,7 @@
       <Unknown index="11" dependencies=""/>
       <Unknown index="12" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75"/>
       <Unknown index="13" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75"/>
-      <Unknown index="14" dependencies="1 2 3 47 48 49 50 51 52 58 59 62 65 69 70 75"/>
+      <Unknown index="14" dependencies="1 2 3 47 48 49 50 52 58 59 62 65 69 70 75 89"/>
       <Unknown index="15" dependencies="1 2 3 47 58 62 65 70 75"/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
@@ -433,6 +438,7 @@
       <Unknown index="44" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
       <Unknown index="45" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70"/>
       <Unknown index="46" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70"/>
+      <Unknown index="51" dependencies="49 50 89"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>

@@ -26,8 +26,6 @@ WINDOW = (8.0, 10.0)
 def window_factor(fmu, m_n, feed, step):
     """Simulated time over wall time of the master's loop in the steady window."""
     start = {"m_n": m_n, "feed_ratio": feed}
-    if m_n > 15:
-        start["J_cn"] = 0.15  # the 20 kg unbalance's central inertia, as in scripts/main.py
     screen = master.Slave(str(fmu), "screen", start)
     marks = {}
 

@@ -82,8 +82,6 @@ def scenario(args):
         sys.exit(f"unknown scenario {name!r}: {', '.join(NAMED)}, paper-<m_n>-<feed> or a JSON file")
     # The screen's second maxima count from the switch-off: the coasting maxima.
     screen = {"feed_ratio": feed, "m_n": m_n, "t_since": motor["t_off"]}
-    if m_n > 15:
-        screen["J_cn"] = 0.15  # docs/model.md: the 20 kg unbalance's central inertia
     screen.update(extra["screen"])
     motor.update(extra["motor"])
     return {"screen": screen, "motor": motor, "stop": float(extra.get("stop", args.stop))}

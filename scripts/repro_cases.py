@@ -31,7 +31,6 @@ STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
 COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
-J_CN_20 = 0.15  # docs/model.md: the 20 kg case needs J_cn = 0.15 kg·m²
 MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # docs/model.md: the "increased resistance" of Table 3
 KLOSS = 1  # the motor FMU's drive_model of the Kloss law
 # a spec's drive keys -> the motor FMU's parameters
@@ -64,12 +63,10 @@ def start_values(spec, screen_fmu):
     """Screen start values of a spec: unbalance, feed and any overridden parameters."""
     m_n = float(spec["m_n"])
     start = {"m_n": m_n, "feed_ratio": float(spec["feed"])}
-    if m_n > 15.0:
-        start["J_cn"] = J_CN_20
     for name, value in spec.get("params", {}).items():
         start[name] = value
-    if "J_cn_scale" in spec.get("scale", {}):
-        start["J_cn"] = start.get("J_cn", default(screen_fmu, "J_cn")) * spec["scale"]["J_cn_scale"]
+    for name, factor in spec.get("scale", {}).items():
+        start[name] = start.get(name, default(screen_fmu, name)) * factor
     return start
 
 

@@ -99,8 +99,8 @@ PERTURBATIONS = [
     ("psi", "psi = 0.15", {"params": {"psi": 0.15}}),
     ("c", "c × 0.7", {"params": {"c": 0.7 * C0}}),
     ("c", "c × 1.3", {"params": {"c": 1.3 * C0}}),
-    ("J_cn", "J_cn × 0.8", {"scale": {"J_cn_scale": 0.8}}),
-    ("J_cn", "J_cn × 1.2", {"scale": {"J_cn_scale": 1.2}}),
+    ("J_rotor", "J_rotor × 0.8", {"scale": {"J_rotor": 0.8}}),
+    ("J_rotor", "J_rotor × 1.2", {"scale": {"J_rotor": 1.2}}),
     ("M_k", "M_k × 0.8", {"drive": {"m_k": 0.8 * 60.0}}),
     ("M_k", "M_k × 1.2", {"drive": {"m_k": 1.2 * 60.0}}),
     ("s_k", "s_k × 0.8", {"drive": {"s_k": 0.8 * 0.25}}),
@@ -595,7 +595,7 @@ def report(a, sens, calib, made, meta):
              "the switch-off), which it samples every 0.25 ms from its integrator's dense output whatever the "
              f"communication step; the feed's flights from its load on the sieve, sampled every "
              f"{1e3 * rc.FINE_STEP:g} ms over the steady window. Defaults of "
-             "docs/model.md throughout (beta = 15°, psi = 0.1, c = 2.3e-4 N·m·s², J_cn = 0.123 / 0.15 kg·m², negative "
+             "docs/model.md throughout (beta = 15°, psi = 0.1, c = 2.3e-4 N·m·s², J_rotor = 0.09 kg·m² (J_cn = 0.123 / 0.15 kg·m²), negative "
              "drive sense); the sensitivity and calibration sections change them only for their own runs.")
     L.append("")
     # steady

@@ -7,6 +7,8 @@ use screen_model::{Inputs, Outputs, Params, Settings};
 
 pub enum Home {
     Param(fn(&mut Params) -> &mut f64),
+    /// A calculated parameter: a function of the parameters.
+    Calculated(fn(&Params) -> f64),
     Setting(fn(&mut Settings) -> &mut f64),
     /// An input and its first time derivative.
     Input {
@@ -75,7 +77,7 @@ pub fn home(var: Var) -> Home {
         Var::J_co => Param(|p| &mut p.j_co),
         Var::m_n => Param(|p| &mut p.m_n),
         Var::e => Param(|p| &mut p.e),
-        Var::J_cn => Param(|p| &mut p.j_cn),
+        Var::J_cn => Calculated(Params::j_cn),
         Var::H_o => Param(|p| &mut p.h_o),
         Var::h => Param(|p| &mut p.h),
         Var::a => Param(|p| &mut p.a),
@@ -95,6 +97,7 @@ pub fn home(var: Var) -> Home {
         Var::d2 => Param(|p| &mut p.d2),
         Var::w => Param(|p| &mut p.w),
         Var::g => Param(|p| &mut p.g),
+        Var::J_rotor => Param(|p| &mut p.j_rotor),
         Var::integrator => Method,
         Var::tolerance => Setting(|s| &mut s.tolerance),
         Var::max_step => Setting(|s| &mut s.max_step),

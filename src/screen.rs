@@ -105,6 +105,7 @@ impl Model for Screen {
         let v = &mut self.values;
         match home(var) {
             Home::Param(field) => Ok(*field(&mut v.params)),
+            Home::Calculated(of) => Ok(of(&v.params)),
             Home::Setting(field) => Ok(*field(&mut v.settings)),
             Home::Input { value, .. } => Ok(*value(&mut v.inputs)),
             Home::Output(field) => self.outputs().map(|o| field(&o)),
@@ -123,7 +124,7 @@ impl Model for Screen {
                 self.outputs = None;
                 return Ok(());
             }
-            Home::Output(_) | Home::Measure(_) | Home::Method | Home::LiteralFriction => {
+            Home::Calculated(_) | Home::Output(_) | Home::Measure(_) | Home::Method | Home::LiteralFriction => {
                 return Err(Self::no_value(var, "settable Real"))
             }
         }
@@ -221,7 +222,7 @@ impl Model for Screen {
                 }
                 Home::Method => w.u32(method_code(v.settings.method) as u32),
                 Home::LiteralFriction => w.bool(v.settings.friction == FrictionLaw::Literal),
-                Home::Output(_) | Home::Measure(_) => {}
+                Home::Calculated(_) | Home::Output(_) | Home::Measure(_) => {}
             }
         }
         w.bool(self.simulator.is_some());
@@ -250,7 +251,7 @@ impl Model for Screen {
                 }
                 Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
                 Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),
-                Home::Output(_) | Home::Measure(_) => {}
+                Home::Calculated(_) | Home::Output(_) | Home::Measure(_) => {}
             }
         }
         let snapshot = if r.bool()? { Some(r.bytes()?) } else { None };

@@ -27,7 +27,7 @@ pub fn mass_matrix(m: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
         mne_s,
         mne_c,
         p.h_o * mne_s,
-        p.j_cn + p.m_n * p.e * p.e,
+        p.j_cn() + p.m_n * p.e * p.e,
     )
 }
 

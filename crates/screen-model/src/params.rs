@@ -13,8 +13,8 @@ pub struct Params {
     pub m_n: f64,
     /// `e`: eccentricity of the unbalance, m.
     pub e: f64,
-    /// `J_cn`: central moment of inertia of the unbalance with the reduced rotor and coupling, kg·m².
-    pub j_cn: f64,
+    /// `J_rotor`: moment of inertia of the motor's rotor and the coupling, reduced to the vibrator shaft, kg·m².
+    pub j_rotor: f64,
     /// `H_o`: height of the vibrator axis above the mass centre `c_o`, m.
     pub h_o: f64,
     /// `h`: height of the rope attachments above `c_o`, m.
@@ -85,7 +85,7 @@ impl Params {
             j_co: 150.0,
             m_n: 11.0,
             e: 0.1,
-            j_cn: 0.123,
+            j_rotor: 0.09,
             h_o: 0.1,
             h: 0.05,
             a: 0.8,
@@ -110,7 +110,7 @@ impl Params {
 
     /// The case "throw 5.4" of the paper: `m_n` = 20 kg.
     pub fn throw_5_4() -> Self {
-        Params { m_n: 20.0, j_cn: 0.15, ..Self::throw_3_2() }
+        Params { m_n: 20.0, ..Self::throw_3_2() }
     }
 
     /// The "increased resistance" of the first-half-turn study (Table 3): `M_r` by unbalance.
@@ -129,7 +129,7 @@ impl Params {
             ("J_co", self.j_co),
             ("m_n", self.m_n),
             ("e", self.e),
-            ("J_cn", self.j_cn),
+            ("J_rotor", self.j_rotor),
             ("H_o", self.h_o),
             ("h", self.h),
             ("a", self.a),
@@ -154,14 +154,14 @@ impl Params {
 
     /// The inverse of [`Params::named`].
     pub fn from_values(v: [f64; 24]) -> Self {
-        let [m_o, j_co, m_n, e, j_cn, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] =
+        let [m_o, j_co, m_n, e, j_rotor, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] =
             v;
         Params {
             m_o,
             j_co,
             m_n,
             e,
-            j_cn,
+            j_rotor,
             h_o,
             h,
             a,
@@ -197,7 +197,7 @@ impl Params {
             ("J_co", self.j_co),
             ("m_n", self.m_n),
             ("e", self.e),
-            ("J_cn", self.j_cn),
+            ("J_rotor", self.j_rotor),
             ("k", self.k),
             ("l1", self.l1),
             ("l2", self.l2),
@@ -242,6 +242,12 @@ impl Params {
         self.m_o + self.m_n
     }
 
+    /// `J_cn = J_rotor + 0.3·m_n·e²`: the central inertia of the unbalance with the reduced rotor
+    /// and coupling, so that it follows the unbalance (docs/model.md, "Parameters and defaults").
+    pub fn j_cn(&self) -> f64 {
+        self.j_rotor + 0.3 * self.m_n * self.e * self.e
+    }
+
     /// `m_ij = m_f / 16`: mass of one feed element, kg.
     pub fn m_element(&self) -> f64 {
         self.feed_ratio * self.m_o / 16.0
@@ -261,6 +267,14 @@ mod tests {
     fn defaults_are_valid() {
         Params::throw_3_2().validate().unwrap();
         Params::throw_5_4().validate().unwrap();
+    }
+
+    /// The unbalance's inertia follows `m_n`: the 20-kg machine differs from the 11-kg one by
+    /// `m_n` alone and still has the 0.15 kg·m² of docs/model.md.
+    #[test]
+    fn j_cn_follows_the_unbalance() {
+        assert!((Params::throw_3_2().j_cn() - 0.123).abs() < 1e-12);
+        assert!((Params::throw_5_4().j_cn() - 0.15).abs() < 1e-12);
     }
 
     #[test]

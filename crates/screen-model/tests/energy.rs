@@ -32,7 +32,7 @@ fn mechanical_energy_is_conserved_without_dissipation() {
         sim.set_state(y);
         let e0 = sim.outputs().energy;
         let kinetic = e0 - at_rest;
-        let expected = 0.5 * (p.j_cn + p.m_n * p.e * p.e) * 100.0 * 100.0;
+        let expected = 0.5 * (p.j_cn() + p.m_n * p.e * p.e) * 100.0 * 100.0;
         assert!((kinetic / expected - 1.0).abs() < 1e-12, "kinetic energy {kinetic} J vs {expected} J");
         let (mut drift, mut accounts) = (0.0f64, 0.0f64);
         for _ in 0..1000 {

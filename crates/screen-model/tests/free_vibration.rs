@@ -12,7 +12,7 @@ use screen_model::{Inputs, Params, Settings, Simulator};
 /// bearing resistance, and the vibrator locked by a huge `J_cn` (its angle then moves by
 /// less than 1e-9 rad, so the unbalance is a mass fixed in the body).
 fn locked_machine() -> Params {
-    Params { feed_ratio: 0.001, psi: 0.0, c: 0.0, m_r: 0.0, j_cn: 1e9, ..Params::throw_3_2() }
+    Params { feed_ratio: 0.001, psi: 0.0, c: 0.0, m_r: 0.0, j_rotor: 1e9, ..Params::throw_3_2() }
 }
 
 /// Mass matrix of the body in `(x, y, alpha)` with the unbalance fixed (the body's block of

@@ -18,7 +18,7 @@ use screen_model::{Model, Params};
 /// `J` the Jacobian of `(x_n, y_n)` in `(x, y, alpha, phi)`.
 fn kinetic_mass_matrix(p: &Params, phi: f64) -> Matrix4<f64> {
     let j = Matrix2x4::new(1.0, 0.0, p.h_o, p.e * phi.sin(), 0.0, 1.0, 0.0, p.e * phi.cos());
-    Matrix4::from_diagonal(&Vector4::new(p.m_o, p.m_o, p.j_co, p.j_cn)) + j.transpose() * j * p.m_n
+    Matrix4::from_diagonal(&Vector4::new(p.m_o, p.m_o, p.j_co, p.j_cn())) + j.transpose() * j * p.m_n
 }
 
 /// `A(phi)` is symmetric and positive definite for every `phi`; it equals `diag(m_o, m_o,
@@ -27,10 +27,10 @@ fn kinetic_mass_matrix(p: &Params, phi: f64) -> Matrix4<f64> {
 /// several turns and on machines far from the defaults.
 #[test]
 fn mass_matrix_is_symmetric_positive_definite_for_any_angle() {
-    let odd = Params { m_n: 300.0, e: 0.5, j_cn: 1e-4, h_o: 2.0, j_co: 1.0, ..Params::throw_3_2() };
+    let odd = Params { m_n: 300.0, e: 0.5, j_rotor: 1e-4, h_o: 2.0, j_co: 1.0, ..Params::throw_3_2() };
     for p in [Params::throw_3_2(), Params::throw_5_4(), odd] {
         let m = Model::new(p).unwrap();
-        let bound = p.m_o.min(p.j_co).min(p.j_cn);
+        let bound = p.m_o.min(p.j_co).min(p.j_cn());
         for k in 0..1440 {
             let phi = -4.0 * std::f64::consts::TAU + k as f64 * 8.0 * std::f64::consts::TAU / 1440.0;
             let a = mass_matrix(&m, phi.sin_cos());
@@ -170,7 +170,7 @@ fn accelerations_satisfy_the_papers_equations() {
                 p.m_n * p.g * sb,
             ],
             vec![-p.m_n * qdd[1], -p.m_n * qdd[3] * p.e * cp, p.m_n * phid2 * p.e * sp, -p_y, -p.m_n * p.g * cb],
-            vec![-p.j_cn * qdd[3], load.m, -f.bearing_moment, p_x * p.e * sp, p_y * p.e * cp],
+            vec![-p.j_cn() * qdd[3], load.m, -f.bearing_moment, p_x * p.e * sp, p_y * p.e * cp],
         ];
         for (k, terms) in equations.iter().enumerate() {
             let scale = terms.iter().fold(0.0f64, |s, t| s.max(t.abs()));
