@@ -18,12 +18,24 @@ scripts/cosim_study.py shows both against the monolithic run
 and output `M` (connected name to name) or a Python function of (t, omega).
 """
 
+import functools
 import shutil
+import types
 from dataclasses import dataclass, field
 
 import numpy as np
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
+
+
+@functools.lru_cache(maxsize=None)
+def defaults(path):
+    """The start values of the FMU at `path` by variable name, as its modelDescription gives them."""
+    kinds = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": lambda v: v == "true"}
+    md = read_model_description(str(path))
+    return types.MappingProxyType(
+        {v.name: kinds[v.type](v.start) for v in md.modelVariables if v.start is not None and v.type in kinds}
+    )
 
 
 class Slave:
@@ -108,6 +120,39 @@ class Port:
         self.fmu.fmi2SetRealInputDerivatives(self.fmu.component, self.vr, self.n, self.order, self.values)
 
 
+class Held:
+    """A vibrator speed held constant in the screen's place: runs a drive alone."""
+
+    def __init__(self, omega):
+        self.vr = {"omega": None}
+        self.omega = float(omega)
+
+    def port(self, names):
+        return HeldPort(self.omega, len(names))
+
+    def step(self, t, h):
+        pass
+
+
+class HeldPort:
+    """The held speed read as a port (constant, so its derivative is zero); what is written to it
+    goes nowhere."""
+
+    def __init__(self, omega, n):
+        self.omega, self.n = omega, n
+
+    def get(self):
+        return [self.omega] * self.n
+
+    def derivatives(self):
+        return [0.0] * self.n
+
+    def set(self, values):
+        pass
+
+    set_derivatives = set
+
+
 @dataclass
 class Record:
     """Samples of the co-simulation, one row per communication point."""
@@ -147,13 +192,13 @@ def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
 
 def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False,
         points=None, extra=(), stop_when=None):
-    """Steps `screen` (a Slave) and `drive` (a Slave or a function (t, omega) -> M) to
+    """Steps `screen` (a Slave, or a Held speed) and `drive` (a Slave or a function (t, omega) -> M) to
     `stop_time` every `step` (or over the communication `points`), or until omega changes sign
     after `stop_when_reversed_after` seconds, or until `stop_when(row)` is true for a row (a dict
     of the screen's values by name); with `derivatives`, each FMU's inputs are extrapolated with
     the other's output derivative. Returns a Record of time, M, the screen's outputs, measures
     and `extra` outputs and the drive's outputs (if an FMU), every `every` communication points."""
-    names = SCREEN_OUTPUTS + [n for n in SCREEN_MEASURES if n in screen.vr] + list(extra)
+    names = [n for n in SCREEN_OUTPUTS + SCREEN_MEASURES if n in screen.vr] + list(extra)
     outputs, omega_port, m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
     omega_index = names.index("omega")
     is_fmu = isinstance(drive, Slave)
@@ -208,13 +253,23 @@ def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, 
     return record
 
 
-def kloss(omega_s=-104.72, m_k=-60.0, s_k=0.25, t_off=None):
-    """The static Kloss characteristic of docs/model.md as a Python drive, off after `t_off`."""
+def kloss_moment(omega, omega_s, m_k, s_k):
+    """The static Kloss characteristic of docs/model.md, M = 2·M_k·s·s_k / (s² + s_k²) with the slip
+    s = (omega_s − omega)/omega_s; omega_s and M_k carry the drive's sense."""
+    s = (omega_s - omega) / omega_s
+    return 2.0 * m_k * s * s_k / (s * s + s_k * s_k)
+
+
+def kloss(motor_fmu, t_off=None, **parameters):
+    """The Kloss law of the motor FMU (its drive_model 1) as a Python drive, with the FMU's start
+    values unless `parameters` (by the FMU's names: omega_s, M_k, s_k, sense) say otherwise; no
+    moment from `t_off` on."""
+    p = {**defaults(motor_fmu), **parameters}
+    omega_s, m_k, s_k = p["sense"] * p["omega_s"], p["sense"] * p["M_k"], p["s_k"]
 
     def moment(t, omega):
         if t_off is not None and t >= t_off:
             return 0.0
-        s = (omega_s - omega) / omega_s
-        return 2.0 * m_k * s * s_k / (s * s + s_k * s_k)
+        return kloss_moment(omega, omega_s, m_k, s_k)
 
     return moment

@@ -1,44 +1,36 @@
-"""The numbers the paper reports (its steady table and Tables 1–3), by case."""
+"""The numbers the paper reports (its steady table and Tables 1–3), by case, as data/paper.csv
+holds them (SI units; an empty field where the paper gives none)."""
 
-FEEDS = [0.001, 0.1, 0.2, 0.3, 0.4]  # feed mass / m_o; 0.001 stands for "no feed" (0 %)
-UNBALANCES = [11.0, 20.0]  # m_n, kg: throw 3.2 and 5.4
-THROW = {11.0: 3.2, 20.0: 5.4}
+import csv
+from pathlib import Path
 
+PAPER_CSV = Path(__file__).resolve().parent.parent / "data" / "paper.csv"
+THROW = {11.0: 3.2, 20.0: 5.4}  # the paper's throw numbers of its two unbalances m_n, kg
+
+
+def _number(field):
+    return float(field) if field else None
+
+
+with open(PAPER_CSV, newline="") as _file:
+    ROWS = [{k: _number(v) for k, v in row.items()} for row in csv.DictReader(_file)]
+
+UNBALANCES = sorted({r["m_n"] for r in ROWS})  # m_n, kg
+FEEDS = sorted({r["feed"] for r in ROWS})  # feed mass / m_o; 0.001 stands for "no feed" (0 %)
 # steady state: (A_x, A_y, v_transport); None where the paper gives no velocity
-STEADY = {
-    (11.0, 0.001): (0.0027, 0.0028, None),
-    (11.0, 0.1): (0.0027, 0.0027, 0.025),
-    (11.0, 0.2): (0.0026, 0.0026, 0.28),
-    (11.0, 0.3): (0.0025, 0.0027, 0.30),
-    (11.0, 0.4): (0.0025, 0.0025, 0.31),
-    (20.0, 0.001): (0.0048, 0.0049, None),
-    (20.0, 0.1): (0.0048, 0.0049, 0.42),
-    (20.0, 0.2): (0.0047, 0.0047, 0.45),
-    (20.0, 0.3): (0.0046, 0.0047, 0.31),
-    (20.0, 0.4): (0.0046, 0.0045, 0.22),
-}
-
+STEADY = {(r["m_n"], r["feed"]): (r["A_x"], r["A_y"], r["v"]) for r in ROWS}
 # Tables 1 (11 kg) and 2 (20 kg): start-up (x, y, alpha) maxima; coasting (x, y, alpha) maxima
 # and coasting time
 TRANSIENT = {
-    11.0: {
-        0.001: ((0.0079449, 0.010058, 0.0034480), (0.0096527, 0.023649, 0.012854, 32.0)),
-        0.1: ((0.0057850, 0.007251, 0.0041914), (0.0083220, 0.017899, 0.012664, 33.7)),
-        0.2: ((0.0108500, 0.006576, 0.0076367), (0.0096602, 0.014907, 0.012797, 36.6)),
-        0.3: ((0.0089382, 0.006708, 0.0109440), (0.0118180, 0.012804, 0.012248, 39.8)),
-        0.4: ((0.0131410, 0.007673, 0.0083142), (0.0118410, 0.010994, 0.011696, 44.5)),
-    },
-    20.0: {
-        0.001: ((0.007885, 0.017186, 0.006145), (0.013605, 0.032368, 0.021164, 26.5)),
-        0.1: ((0.008895, 0.009561, 0.010509), (0.011539, 0.020229, 0.017705, 23.9)),
-        0.2: ((0.010177, 0.010332, 0.011636), (0.015614, 0.016667, 0.017959, 26.8)),
-        0.3: ((0.013026, 0.013160, 0.019095), (0.015956, 0.015605, 0.019374, 34.5)),
-        0.4: ((0.015569, 0.015128, 0.015739), (0.012909, 0.014844, 0.020723, 55.5)),
-    },
+    m_n: {
+        r["feed"]: (
+            (r["x_start"], r["y_start"], r["alpha_start"]),
+            (r["x_coast"], r["y_coast"], r["alpha_coast"], r["t_coast"]),
+        )
+        for r in ROWS
+        if r["m_n"] == m_n
+    }
+    for m_n in UNBALANCES
 }
-
 # Table 3: minimal moment of the first half-turn at the increased resistance, N·m
-HALF_TURN = {
-    11.0: {0.001: 8.02, 0.1: 8.02, 0.2: 8.02, 0.3: 8.02, 0.4: 8.02},
-    20.0: {0.001: 14.52, 0.1: 14.53, 0.2: 14.53, 0.3: 14.53, 0.4: 14.53},
-}
+HALF_TURN = {m_n: {r["feed"]: r["M_half_turn"] for r in ROWS if r["m_n"] == m_n} for m_n in UNBALANCES}

@@ -1,15 +1,51 @@
-"""Shared fixtures: the packaged FMU (made by scripts/build-fmus; a missing one fails the tests)."""
+"""Shared fixtures: the packaged FMUs (made by scripts/build-fmus; a missing one fails the tests),
+and the packaging check both FMUs pass."""
 
 import pathlib
+import sys
+import zipfile
 
 import pytest
+from fmpy import read_model_description
+from fmpy.validation import validate_fmu
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DATA = pathlib.Path(__file__).resolve().parent / "data"
+sys.path.insert(0, str(ROOT / "scripts"))
+
+
+def built(name):
+    path = ROOT / "target" / "fmu" / f"{name}.fmu"
+    assert path.exists(), f"{path} is missing: run scripts/build-fmus first"
+    return str(path)
 
 
 @pytest.fixture(scope="session")
 def fmu_path():
-    path = ROOT / "target" / "fmu" / "SuspendedScreen.fmu"
-    assert path.exists(), f"{path} is missing: run scripts/build-fmus first"
-    return str(path)
+    return built("SuspendedScreen")
+
+
+@pytest.fixture(scope="session")
+def motor_path():
+    return built("InductionMotor")
+
+
+def check_package(path, identifier):
+    """fmpy finds no problems; the archive holds the description, both binaries and a
+    documentation page that carries the GUID and names every parameter; the modelDescription
+    of the archive; every variable described."""
+    assert validate_fmu(path) == []
+    with zipfile.ZipFile(path) as fmu:
+        assert sorted(fmu.namelist()) == [
+            f"binaries/linux64/{identifier}.so",
+            f"binaries/win64/{identifier}.dll",
+            "documentation/index.html",
+            "modelDescription.xml",
+        ]
+        page = fmu.read("documentation/index.html").decode()
+    md = read_model_description(path)
+    assert md.guid in page and "@" not in md.guid and md.guid.startswith("{")
+    for v in md.modelVariables:
+        assert v.description, f"{v.name} has a description"
+        if v.causality == "parameter":
+            assert f"<td>{v.name}</td>" in page, v.name

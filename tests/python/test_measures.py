@@ -3,24 +3,19 @@
 0.5 ms: the amplitudes per revolution and the mean speed and transport velocity over the last
 2 s, and the maxima of the deviations from rest since the start and since t_since."""
 
-import sys
-
+import master
+import measure
 import numpy as np
 import pytest
-from conftest import ROOT
-
-sys.path.insert(0, str(ROOT / "scripts"))
-import master  # noqa: E402
-import measure  # noqa: E402
 
 STOP, T_SINCE, STEP = 6.0, 4.0, 5e-4
 
 
 @pytest.fixture(scope="module")
-def record(fmu_path):
+def record(fmu_path, motor_path):
     screen = master.Slave(fmu_path, "screen", {"t_since": T_SINCE})
     try:
-        return master.run(screen, master.kloss(), STOP, STEP)
+        return master.run(screen, master.kloss(motor_path), STOP, STEP)
     finally:
         screen.close()
 
@@ -34,11 +29,9 @@ def test_the_window_measures_are_those_of_the_sampled_run(record):
     v = (feed[window][-1] - feed[window][0]) / 2.0
     phi = record.column("phi")[window]
     omega = (phi[-1] - phi[0]) / 2.0
-    last = lambda name: record.column(name)[-1]  # noqa: E731
     for name, expected in (("A_x", sampled["A_x"]), ("A_y", sampled["A_y"]), ("omega_mean", omega),
-                           ("v_transport_mean", v)):
-        assert last(name) == pytest.approx(expected, rel=5e-3), name
-    assert last("omega_mean") == pytest.approx(sampled["omega"], rel=5e-3)
+                           ("omega_mean", sampled["omega"]), ("v_transport_mean", v)):
+        assert record.column(name)[-1] == pytest.approx(expected, rel=5e-3), name
 
 
 def test_the_maxima_are_those_of_the_sampled_run(record):

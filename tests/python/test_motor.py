@@ -1,35 +1,30 @@
 """The InductionMotor FMU through fmpy: its packaging passes fmpy's checks; at a held speed the
-single-cage dq model settles on the static curve of its own equivalent circuit (computed here,
-independently of the Rust code); the Kloss model is docs/model.md's characteristic; the single cage's
-breakdown moment is the data sheet's; the double cage (the default) meets the data sheet."""
+single-cage dq model settles on the static curve of its own equivalent circuit (computed here from
+the FMU's start values, independently of the Rust code); the Kloss model is docs/model.md's
+characteristic; the single cage's breakdown moment is the data sheet's; the double cage (the
+default) meets the data sheet."""
 
 import math
-import zipfile
 
+import master
 import pytest
-from conftest import ROOT
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
-from fmpy.validation import validate_fmu
+from conftest import built, check_package
 
-MOTOR = ROOT / "target" / "fmu" / "InductionMotor.fmu"
-# The default machine (4A112MA6, crates/drives/README.md) and its data sheet.
-R_S, R_R, L_LS, L_LR, L_M, P, U, F = 1.9, 1.59, 0.0119, 0.0119, 0.173, 3, 380.0, 50.0
+# The default machine (4A112MA6, crates/drives/README.md) as the FMU's start values give it.
+MACHINE = master.defaults(built("InductionMotor"))
+R_S, R_R, L_LS, L_LR, L_M = (MACHINE[n] for n in ("R_s", "R_r", "L_ls", "L_lr", "L_m"))
+P, U, F = MACHINE["p"], MACHINE["U"], MACHINE["f"]
+# Its data sheet.
 OMEGA_N = -955 * math.pi / 30  # rated speed, negative sense
 M_N = 3000.0 / abs(OMEGA_N)  # P_n/omega_n, N·m
 I_N = 3000.0 / (math.sqrt(3) * U * 0.81 * 0.76)  # P_n/(√3·U·eta_n·cos phi_n), A
 BREAKDOWN_DATA_SHEET = 2.2 * M_N  # M_max/M_n · M_n, N·m
 OMEGA_S = -2 * math.pi * F / P  # negative sense
-SINGLE, DOUBLE = {"drive_model": 2}, {"drive_model": 3}
+SINGLE, DOUBLE, KLOSS = {"drive_model": 2}, {"drive_model": 3}, {"drive_model": 1}
 # The double cage's start values (crates/drives/README.md, "Double cage"): R_s, L_ls, L_m, then
 # (R, L) of the outer and the inner cage.
-DOUBLE_STATOR, DOUBLE_CAGES = (1.9, 0.0119, 0.173), ((3.25, 0.0061), (2.70, 0.0393))
-
-
-@pytest.fixture(scope="module")
-def motor_path():
-    assert MOTOR.exists(), f"{MOTOR} is missing: run scripts/build-fmus first"
-    return str(MOTOR)
+DOUBLE_STATOR = tuple(MACHINE[f"double_{n}"] for n in ("R_s", "L_ls", "L_m"))
+DOUBLE_CAGES = tuple((MACHINE[f"double_R_r{k}"], MACHINE[f"double_L_lr{k}"]) for k in (1, 2))
 
 
 def static_moment(s):
@@ -54,41 +49,17 @@ def double_cage_moment(s):
 def held(motor_path, omega, seconds, start=None, h=1e-3, outputs=("M",)):
     """The outputs after `seconds` at a constant speed (the supply on from t = 0, never off);
     M alone unless `outputs` names more."""
-    md = read_model_description(motor_path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=extract(motor_path), modelIdentifier="InductionMotor", instanceName="held")
-    slave.instantiate()
-    slave.setupExperiment(startTime=0.0)
-    slave.setReal([vr["t_off"]], [1e6])
-    for name, value in (start or {}).items():
-        slave.setInteger([vr[name]], [value])
-    slave.enterInitializationMode()
-    slave.exitInitializationMode()
-    slave.setReal([vr["omega"]], [omega])
-    for n in range(round(seconds / h)):
-        slave.doStep(currentCommunicationPoint=n * h, communicationStepSize=h)
-    values = slave.getReal([vr[name] for name in outputs])
-    slave.terminate()
-    slave.freeInstance()
+    motor = master.Slave(motor_path, "held", {"t_off": 1e6, **(start or {})})
+    try:
+        record = master.run(master.Held(omega), motor, seconds, h)
+    finally:
+        motor.close()
+    values = [float(record.column(f"drive_{name}")[-1]) for name in outputs]
     return values[0] if len(values) == 1 else values
 
 
 def test_fmpy_finds_no_problems_and_the_package_is_complete(motor_path):
-    assert validate_fmu(motor_path) == []
-    with zipfile.ZipFile(motor_path) as fmu:
-        assert sorted(fmu.namelist()) == [
-            "binaries/linux64/InductionMotor.so",
-            "binaries/win64/InductionMotor.dll",
-            "documentation/index.html",
-            "modelDescription.xml",
-        ]
-        page = fmu.read("documentation/index.html").decode()
-    md = read_model_description(motor_path)
-    assert md.guid in page and "@GUID@" not in page
-    for v in md.modelVariables:
-        assert v.description, f"{v.name} has a description"
-        if v.causality == "parameter":
-            assert f"<td>{v.name}</td>" in page, v.name
+    check_package(motor_path, "InductionMotor")
 
 
 @pytest.mark.parametrize("s", [0.02, 0.05, 0.2, 0.5, 1.0])
@@ -118,14 +89,12 @@ def test_the_breakdown_moment_is_the_data_sheets(motor_path):
 
 @pytest.mark.parametrize("omega", [0.0, -50.0, -78.54, -100.0, -104.72])
 def test_the_kloss_model_is_model_mds_characteristic(motor_path, omega):
-    s = (-104.72 - omega) / -104.72
-    expected = 2 * -60.0 * s * 0.25 / (s * s + 0.25 * 0.25)
-    assert held(motor_path, omega, 0.01, {"drive_model": 1}) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    expected = master.kloss(motor_path)(0.0, omega)
+    assert held(motor_path, omega, 0.01, KLOSS) == pytest.approx(expected, rel=1e-12, abs=1e-12)
 
 
 def test_the_double_cage_is_the_default_and_meets_the_data_sheet(motor_path):
-    md = read_model_description(motor_path)
-    assert next(v.start for v in md.modelVariables if v.name == "drive_model") == "3"
+    assert MACHINE["drive_model"] == DOUBLE["drive_model"]
     # Rated point: moment, current and power factor P_el/(3·V·I_s) at 955 rpm.
     m, i_s, p_el = held(motor_path, OMEGA_N, 2.0, outputs=("M", "I_s", "P_el"))
     assert abs(-m / M_N - 1) <= 0.10, m

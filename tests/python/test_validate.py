@@ -1,33 +1,14 @@
-"""fmpy's checks of the modelDescription and of the packaging."""
+"""fmpy's checks of the modelDescription and of the packaging, its reproducibility and its version."""
 
 import subprocess
 import sys
-import zipfile
 
-from conftest import ROOT
+from conftest import ROOT, check_package
 from fmpy import read_model_description
-from fmpy.validation import validate_fmu
 
 
-def test_fmpy_finds_no_problems(fmu_path):
-    assert validate_fmu(fmu_path) == []
-
-
-def test_the_fmu_holds_the_description_library_and_documentation(fmu_path):
-    with zipfile.ZipFile(fmu_path) as fmu:
-        assert sorted(fmu.namelist()) == [
-            "binaries/linux64/SuspendedScreen.so",
-            "binaries/win64/SuspendedScreen.dll",
-            "documentation/index.html",
-            "modelDescription.xml",
-        ]
-        page = fmu.read("documentation/index.html").decode()
-    md = read_model_description(fmu_path)
-    assert md.guid in page
-    for v in md.modelVariables:
-        if v.causality == "parameter":
-            assert f"<td>{v.name}</td>" in page, v.name
-    assert "@" not in md.guid and md.guid.startswith("{")
+def test_fmpy_finds_no_problems_and_the_package_is_complete(fmu_path):
+    check_package(fmu_path, "SuspendedScreen")
 
 
 def test_packaging_is_reproducible(fmu_path, tmp_path):
