@@ -31,15 +31,36 @@ import master
 import measure
 
 ROOT = Path(__file__).resolve().parent.parent
-COLUMNS = [("omega", "{:.3f}"), ("A_x", "{:.5f}"), ("A_y", "{:.5f}"), ("x_start_up", "{:.5f}"), ("y_start_up", "{:.5f}"),
-           ("alpha_start_up", "{:.5f}"), ("x_coasting", "{:.5f}"), ("y_coasting", "{:.5f}"),
-           ("alpha_coasting", "{:.5f}"), ("coasting_time", "{:.2f}")]
+COLUMNS = [
+    ("omega", "{:.3f}"),
+    ("A_x", "{:.5f}"),
+    ("A_y", "{:.5f}"),
+    ("x_start_up", "{:.5f}"),
+    ("y_start_up", "{:.5f}"),
+    ("alpha_start_up", "{:.5f}"),
+    ("x_coasting", "{:.5f}"),
+    ("y_coasting", "{:.5f}"),
+    ("alpha_coasting", "{:.5f}"),
+    ("coasting_time", "{:.2f}"),
+]
 
 
 def monolithic_output(motor, *options):
     """What examples/monolithic.rs (built by cargo) writes with `options`."""
-    command = ["cargo", "run", "--release", "--quiet", "-p", "induction-motor-fmu", "--example", "monolithic", "--",
-               "--drive", motor, *options]
+    command = [
+        "cargo",
+        "run",
+        "--release",
+        "--quiet",
+        "-p",
+        "induction-motor-fmu",
+        "--example",
+        "monolithic",
+        "--",
+        "--drive",
+        motor,
+        *options,
+    ]
     return subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
 
 
@@ -82,8 +103,10 @@ def deviation(m, reference):
 
 
 def row(name, m, reference=None, rtf=None):
-    cells = [fmt.format(m[q]) + ("" if reference is None else f" ({100 * (m[q] / reference[q] - 1):+.1f} %)")
-             for q, fmt in COLUMNS]
+    cells = [
+        fmt.format(m[q]) + ("" if reference is None else f" ({100 * (m[q] / reference[q] - 1):+.1f} %)")
+        for q, fmt in COLUMNS
+    ]
     cells.append("" if reference is None else f"{deviation(m, reference):.1f} %")
     cells.append("" if rtf is None else f"{rtf:.0f}")
     return f"| {name} | " + " | ".join(cells) + " |"
@@ -103,11 +126,16 @@ def main():
         return
     c = case(a.motor, a.feed, t_off)
     reference = monolithic(a.motor, a.feed, t_off=t_off)
-    print(f"m_n = 11 kg, feed {a.feed}, {a.motor} motor, supply off at {t_off:g} s; in brackets: against the "
-          "monolithic run; real-time factor: simulated time over the wall time of the fmpy loop")
+    print(
+        f"m_n = 11 kg, feed {a.feed}, {a.motor} motor, supply off at {t_off:g} s; in brackets: against the "
+        "monolithic run; real-time factor: simulated time over the wall time of the fmpy loop"
+    )
     print()
-    print("| run | omega, rad/s | A_x, m | A_y, m | x start-up, m | y start-up, m | alpha start-up, rad | x coasting, m | "
-          "y coasting, m | alpha coasting, rad | coasting time, s | largest deviation | real-time factor |")
+    print(
+        "| run | omega, rad/s | A_x, m | A_y, m | x start-up, m | y start-up, m | alpha start-up, rad | "
+        "x coasting, m | y coasting, m | alpha coasting, rad | coasting time, s | largest deviation | "
+        "real-time factor |"
+    )
     print("|---" * (len(COLUMNS) + 3) + "|")
     print(row("monolithic", reference))
     for derivatives in (True, False):
@@ -116,13 +144,17 @@ def main():
             print(f"  fmpy master, {coupling}, {h_ms:g} ms ...", file=sys.stderr)
             record, wall = main_job.cosimulate(c, h_ms * 1e-3, derivatives=derivatives)
             rtf = record.column("t")[-1] / wall
-            print(row(f"fmpy master, {coupling}, {h_ms:g} ms", main_job.summary(record, t_off), reference, rtf),
-                  flush=True)
+            print(
+                row(f"fmpy master, {coupling}, {h_ms:g} ms", main_job.summary(record, t_off), reference, rtf),
+                flush=True,
+            )
     h_ms = max(a.steps_ms)
     print(f"  fmpy master, output derivatives, {h_ms:g} ms, finer after switching ...", file=sys.stderr)
     record, wall = main_job.cosimulate(c, h_ms * 1e-3, fine=True)
-    name = (f"fmpy master, output derivatives, {h_ms:g} ms, {main_job.FINE_STEP * 1e3:g} ms for "
-            f"{main_job.FINE_FOR:g} s after each switching")
+    name = (
+        f"fmpy master, output derivatives, {h_ms:g} ms, {main_job.FINE_STEP * 1e3:g} ms for "
+        f"{main_job.FINE_FOR:g} s after each switching"
+    )
     print(row(name, main_job.summary(record, t_off), reference, record.column("t")[-1] / wall), flush=True)
     if a.no_libcosim:
         return

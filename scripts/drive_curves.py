@@ -11,10 +11,7 @@ import math
 import subprocess
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import plotting
 
 ROOT = Path(__file__).resolve().parent.parent
 # The data sheet: P_n = 3 kW at n_n = 955 rpm, M_start/M_n = 2.0, M_max/M_n = 2.2.
@@ -27,7 +24,7 @@ def main():
     out = subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     speed = [-float(r["omega"]) for r in rows]
-    fig, ax = plt.subplots(figsize=(7, 4.5))
+    fig, ax = plotting.pyplot().subplots(figsize=(7, 4.5))
     ax.plot(speed, [-float(r["M_kloss"]) for r in rows], label="Kloss (docs/model.md defaults)")
     ax.plot(speed, [-float(r["M_single"]) for r in rows], label="dq, single cage (equivalent circuit)")
     ax.plot(speed, [-float(r["M_double"]) for r in rows], label="dq, double cage (equivalent circuit, default)")
@@ -38,10 +35,7 @@ def main():
     ax.set_title("Static curves of the drive models, 4A112MA6 (magnitudes, negative sense)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower left")
-    fig.tight_layout()
-    path = ROOT / "docs" / "figures" / "drive-curves.png"
-    fig.savefig(path, dpi=110)
-    print(f"wrote {path}")
+    plotting.save(fig, "drive-curves.png")
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 
     .venv/bin/python scripts/fmu_speed.py [--fmu PATH] [--step 0.01] [--repeat 3]
 
-For 11 kg / feed 0.001, 11 kg / 0.4 and 20 kg / 0.4 the motor FMU's Kloss law evaluated in Python (`master.kloss`) closes the
+For 11 kg / feed 0.001, 11 kg / 0.4 and 20 kg / 0.4 the motor FMU's Kloss law evaluated in Python
+(`master.kloss`) closes the
 loop at every communication point, held over the step. The start-up, 0 to 8 s, is not timed;
 the steady window 8 to 10 s is: its simulated time over the wall time of the master's loop,
 the best of `--repeat` runs. `--fmu` takes any build of the FMU, so that two builds compare in
@@ -10,14 +11,12 @@ the same minute.
 """
 
 import argparse
-import sys
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "scripts"))
+import master
 
-import master  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
 
 CASES = [(11.0, 0.001), (11.0, 0.4), (20.0, 0.4)]
 WINDOW = (8.0, 10.0)
@@ -37,7 +36,9 @@ def window_factor(fmu, m_n, feed, step):
                 marks[edge] = time.perf_counter()
 
     try:
-        master.run(screen, master.kloss(ROOT / "target" / "fmu" / "InductionMotor.fmu"), WINDOW[1], step, progress=clock)
+        master.run(
+            screen, master.kloss(ROOT / "target" / "fmu" / "InductionMotor.fmu"), WINDOW[1], step, progress=clock
+        )
     finally:
         screen.close()
     return (WINDOW[1] - WINDOW[0]) / (marks[WINDOW[1]] - marks[WINDOW[0]])

@@ -119,7 +119,9 @@ def main():
     p.add_argument("--motor", choices=["kloss", "dq"], default="dq")
     p.add_argument("--feed", type=float, default=0.2)
     a = p.parse_args()
-    record = run(a.step_ns, a.stop, {"feed_ratio": a.feed}, {"drive_model": {"kloss": 1, "dq": 2}[a.motor], "t_off": 1e6})
+    record = run(
+        a.step_ns, a.stop, {"feed_ratio": a.feed}, {"drive_model": {"kloss": 1, "dq": 2}[a.motor], "t_off": 1e6}
+    )
     s = main_job.summary(record, a.stop)
     print("steady: A_x = {A_x:.5f} m  A_y = {A_y:.5f} m  omega = {omega:.3f} rad/s  k_p = {k_p:.3f}".format(**s))
 

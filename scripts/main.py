@@ -25,19 +25,19 @@ import sys
 import time
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-import master  # noqa: E402
+import master
+import measure
+import paper_cases
+import paper_data
+import plotting
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu"
 # drive_model of the motor FMU: the Kloss law, the single-cage dq model, the double-cage dq model.
 MOTOR_CODES = {"kloss": 1, "dq": 2, "double-cage": 3}
-PAPER_CASES = [(m_n, feed) for m_n in (11, 20) for feed in (0.001, 0.1, 0.2, 0.3, 0.4)]
+PAPER_CASES = [(m_n, feed) for m_n in paper_data.UNBALANCES for feed in paper_data.FEEDS]
 # The communication step (README, "The communication step"), s, and the finer step over
 # FINE_FOR seconds after each switching instant of the supply program, where the dq model's
 # electrical transients (50 Hz at switch-on and off, the jolt of DC injection) are.
@@ -50,15 +50,23 @@ NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 1
 def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
-    p.add_argument("--motor", choices=list(MOTOR_CODES), default="double-cage",
-                   help="drive model of the motor FMU: kloss (docs/model.md's characteristic), dq (single cage), "
-                        "double-cage (the data sheet's starting moment)")
+    p.add_argument(
+        "--motor",
+        choices=list(MOTOR_CODES),
+        default="double-cage",
+        help="drive model of the motor FMU: kloss (docs/model.md's characteristic), dq (single cage), "
+        "double-cage (the data sheet's starting moment)",
+    )
     p.add_argument("--feed", type=float, default=0.2, help="feed mass / m_o")
     p.add_argument("--unbalance", type=float, default=11.0, help="m_n in kg: 11 or 20")
     p.add_argument("--t-off", type=float, default=15.0, help="supply off, s")
     p.add_argument("--stop", type=float, default=120.0, help="latest stop time, s")
-    p.add_argument("--step", type=float, help="communication step throughout, s (default: 10 ms, and 1 ms for 0.5 s "
-                   "after each switching of the supply)")
+    p.add_argument(
+        "--step",
+        type=float,
+        help="communication step throughout, s (default: 10 ms, and 1 ms for 0.5 s "
+        "after each switching of the supply)",
+    )
     p.add_argument("--hold", action="store_true", help="hold the inputs over a step (no output derivatives)")
     p.add_argument("--out", type=Path, default=ROOT / "out", help="folder for the CSV and the PNG")
     return p.parse_args(argv)
@@ -81,9 +89,7 @@ def scenario(args):
     else:
         sys.exit(f"unknown scenario {name!r}: {', '.join(NAMED)}, paper-<m_n>-<feed> or a JSON file")
     # The screen's second maxima count from the switch-off: the coasting maxima.
-    screen = {"feed_ratio": feed, "m_n": m_n, "t_since": motor["t_off"]}
-    if m_n > 15:
-        screen["J_cn"] = 0.15  # docs/model.md: the 20 kg unbalance's central inertia
+    screen = {**paper_cases.screen_start(m_n, feed), "t_since": motor["t_off"]}
     screen.update(extra["screen"])
     motor.update(extra["motor"])
     return {"screen": screen, "motor": motor, "stop": float(extra.get("stop", args.stop))}
@@ -113,26 +119,47 @@ def cosimulate(case, step, progress=None, derivatives=True, fine=False):
     after each switching instant of the supply."""
     screen = master.Slave(str(FMU / "SuspendedScreen.fmu"), "screen", case["screen"])
     motor = master.Slave(str(FMU / "InductionMotor.fmu"), "motor", case["motor"])
-    points = master.grid(case["stop"], step, *((FINE_STEP, switching_instants(case["motor"]), FINE_FOR) if fine else ()))
+    points = master.grid(
+        case["stop"], step, *((FINE_STEP, switching_instants(case["motor"]), FINE_FOR) if fine else ())
+    )
     try:
         clock = time.perf_counter()
-        record = master.run(screen, motor, case["stop"], step, case["motor"]["t_off"], progress=progress,
-                            derivatives=derivatives, points=points)
+        record = master.run(
+            screen,
+            motor,
+            case["stop"],
+            step,
+            case["motor"]["t_off"],
+            progress=progress,
+            derivatives=derivatives,
+            points=points,
+        )
         return record, time.perf_counter() - clock
     finally:
         screen.close()
         motor.close()
 
 
-def summary(record, t_off, g=9.81, beta=np.radians(15.0)):
+def summary(record, t_off, screen=None):
     """What the FMUs measured: the steady state over the 2 s before t_off and the start-up maxima
-    as read at t_off, the coasting maxima and the motor's peaks at the end, the coasting time."""
+    as read at t_off, the coasting maxima and the motor's peaks at the end, the coasting time; the
+    throw number with the screen's start values `screen` (over its FMU's defaults)."""
     t = record.column("t")
     at_off, end = int(np.nonzero(t <= t_off + 1e-9)[0][-1]), len(t) - 1
-    read = lambda name, row: float(record.column(name)[row])  # noqa: E731
-    r = {"A_x": read("A_x", at_off), "A_y": read("A_y", at_off), "omega": read("omega_mean", at_off),
-         "v_transport": read("v_transport_mean", at_off), "coasting_time": float(t[end] - t_off)}
-    r["k_p"] = r["A_y"] * r["omega"] ** 2 / (g * np.cos(beta))
+
+    def read(name, row):
+        return float(record.column(name)[row])
+
+    r = {
+        "A_x": read("A_x", at_off),
+        "A_y": read("A_y", at_off),
+        "omega": read("omega_mean", at_off),
+        "v_transport": read("v_transport_mean", at_off),
+        "coasting_time": float(t[end] - t_off),
+    }
+    r["k_p"] = measure.throw_number(
+        r["A_y"], r["omega"], {**master.defaults(FMU / "SuspendedScreen.fmu"), **(screen or {})}
+    )
     for q in ("x", "y", "alpha"):
         r[f"{q}_start_up"] = read(f"{q}_max", at_off)
         r[f"{q}_coasting"] = read(f"{q}_max_since", end)
@@ -153,15 +180,18 @@ def plot(record, t_off, title, path):
     each vibrator revolution and the running maxima of the deviations from rest."""
     t = record.column("t")
     end = run_up_end(t, record.column("omega"), t_off)
-    fig, axes = plt.subplots(4, 1, sharex=True, figsize=(10, 9))
+    fig, axes = plotting.pyplot().subplots(4, 1, sharex=True, figsize=(10, 9))
     panels = [
         ([("omega", "omega")], "omega [rad/s]"),
         ([("A_x_rev", "x"), ("A_y_rev", "y")], "amplitude per revolution [m]"),
         ([("x_max", "|x - x0|"), ("y_max", "|y - y0|")], "largest deviation [m]"),
         ([("alpha_max", "|alpha - alpha0|")], "largest deviation [rad]"),
     ]
-    phases = [((t[0], end), "tab:orange", "start-up"), ((end, t_off), "tab:green", "steady state"),
-              ((t_off, t[-1]), "tab:blue", "switch-off, coasting")]
+    phases = [
+        ((t[0], end), "tab:orange", "start-up"),
+        ((end, t_off), "tab:green", "steady state"),
+        ((t_off, t[-1]), "tab:blue", "switch-off, coasting"),
+    ]
     for ax, (curves, label) in zip(axes, panels):
         for (name, legend), color in zip(curves, ("k", "tab:red")):
             ax.plot(t, record.column(name), lw=0.8, color=color, label=legend)
@@ -172,9 +202,7 @@ def plot(record, t_off, title, path):
         ax.legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("t [s]")
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    plotting.save(fig, path)
 
 
 def write_csv(record, path):
@@ -185,13 +213,21 @@ def write_csv(record, path):
 
 
 def report(s, t_off):
-    print(f"steady ({t_off - 2:g} s to {t_off:g} s): A_x = {s['A_x']:.5f} m  A_y = {s['A_y']:.5f} m  "
-          f"omega = {s['omega']:.2f} rad/s  k_p = {s['k_p']:.2f}  v_transport = {s['v_transport']:.3f} m/s")
-    print("start-up maxima: x = {x_start_up:.5f} m  y = {y_start_up:.5f} m  alpha = {alpha_start_up:.5f} rad".format(**s))
-    print("coasting maxima: x = {x_coasting:.5f} m  y = {y_coasting:.5f} m  alpha = {alpha_coasting:.5f} rad".format(**s))
+    print(
+        f"steady ({t_off - 2:g} s to {t_off:g} s): A_x = {s['A_x']:.5f} m  A_y = {s['A_y']:.5f} m  "
+        f"omega = {s['omega']:.2f} rad/s  k_p = {s['k_p']:.2f}  v_transport = {s['v_transport']:.3f} m/s"
+    )
+    print(
+        "start-up maxima: x = {x_start_up:.5f} m  y = {y_start_up:.5f} m  alpha = {alpha_start_up:.5f} rad".format(**s)
+    )
+    print(
+        "coasting maxima: x = {x_coasting:.5f} m  y = {y_coasting:.5f} m  alpha = {alpha_coasting:.5f} rad".format(**s)
+    )
     print(f"coasting time: {s['coasting_time']:.2f} s")
-    print(f"peak motor moment: {s['M_peak']:.1f} N.m  peak stator current: {s['I_peak']:.1f} A"
-          + ("  (the Kloss law has no current)" if s["I_peak"] == 0 else ""))
+    print(
+        f"peak motor moment: {s['M_peak']:.1f} N.m  peak stator current: {s['I_peak']:.1f} A"
+        + ("  (the Kloss law has no current)" if s["I_peak"] == 0 else "")
+    )
 
 
 def compare(s, reference, motor):
@@ -218,23 +254,30 @@ def main(argv=None):
     print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
-    title = (f"{args.scenario}: m_n = {case['screen']['m_n']:g} kg, feed {case['screen']['feed_ratio']:g}, "
-             f"{motor_name} motor, supply off at {t_off:g} s")
+    title = (
+        f"{args.scenario}: m_n = {case['screen']['m_n']:g} kg, feed {case['screen']['feed_ratio']:g}, "
+        f"{motor_name} motor, supply off at {t_off:g} s"
+    )
     plot(record, t_off, title, png_path)
-    s = summary(record, t_off)
-    print(f"wrote {csv_path} and {png_path}")
+    s = summary(record, t_off, case["screen"])
+    print(f"wrote {csv_path}")
     simulated = record.column("t")[-1]
     coupling = "extrapolated with output derivatives" if derivatives else "held"
     fine = f" ({FINE_STEP:g} s for {FINE_FOR:g} s after each supply switching)" if args.step is None else ""
-    print(f"{title}; simulated {simulated:.2f} s in {wall:.2f} s wall of the co-simulation loop "
-          f"(real-time factor {simulated / wall:.0f}), step {step:g} s{fine}, inputs {coupling}")
+    print(
+        f"{title}; simulated {simulated:.2f} s in {wall:.2f} s wall of the co-simulation loop "
+        f"(real-time factor {simulated / wall:.0f}), step {step:g} s{fine}, inputs {coupling}"
+    )
     report(s, t_off)
     changed = {k for k in ("t_ramp", "t_dc") if case["motor"].get(k, 0) > 0}
     if changed:
         plain = {**case, "motor": {k: v for k, v in case["motor"].items() if k not in changed}}
         print("reference run without " + " and ".join(changed) + " ...", file=sys.stderr)
-        compare(s, summary(cosimulate(plain, step, derivatives=derivatives, fine=args.step is None)[0], t_off),
-                {k: case["motor"][k] for k in changed})
+        compare(
+            s,
+            summary(cosimulate(plain, step, derivatives=derivatives, fine=args.step is None)[0], t_off, case["screen"]),
+            {k: case["motor"][k] for k in changed},
+        )
 
 
 if __name__ == "__main__":

@@ -28,7 +28,7 @@ from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, fmi2Integer, fmi2Real, fmi2ValueReference
 
 
-@functools.lru_cache(maxsize=None)
+@functools.cache
 def defaults(path):
     """The start values of the FMU at `path` by variable name, as its modelDescription gives them."""
     kinds = {"Real": float, "Integer": int, "Enumeration": int, "Boolean": lambda v: v == "true"}
@@ -170,8 +170,20 @@ class Record:
 SCREEN_OUTPUTS = ["x", "y", "alpha", "phi", "omega", "v_transport", "x_layer1", "x_layer2", "x_layer3", "x_layer4"]
 # What the screen measures itself, independently of the communication step (every 0.25 ms from
 # its dense output): over the last 2 s, and maxima since the start and since its t_since.
-SCREEN_MEASURES = ["A_x", "A_y", "A_x_rev", "A_y_rev", "omega_mean", "v_transport_mean", "x_max", "y_max",
-                   "alpha_max", "x_max_since", "y_max_since", "alpha_max_since"]
+SCREEN_MEASURES = [
+    "A_x",
+    "A_y",
+    "A_x_rev",
+    "A_y_rev",
+    "omega_mean",
+    "v_transport_mean",
+    "x_max",
+    "y_max",
+    "alpha_max",
+    "x_max_since",
+    "y_max_since",
+    "alpha_max_since",
+]
 DRIVE_OUTPUTS = ["M", "I_s", "P_el", "M_peak", "I_s_peak"]
 
 
@@ -190,8 +202,19 @@ def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
     return np.array(points)
 
 
-def run(screen, drive, stop_time, step, stop_when_reversed_after=None, every=1, progress=None, derivatives=False,
-        points=None, extra=(), stop_when=None):
+def run(
+    screen,
+    drive,
+    stop_time,
+    step,
+    stop_when_reversed_after=None,
+    every=1,
+    progress=None,
+    derivatives=False,
+    points=None,
+    extra=(),
+    stop_when=None,
+):
     """Steps `screen` (a Slave, or a Held speed) and `drive` (a Slave or a function (t, omega) -> M) to
     `stop_time` every `step` (or over the communication `points`), or until omega changes sign
     after `stop_when_reversed_after` seconds, or until `stop_when(row)` is true for a row (a dict

@@ -1,4 +1,5 @@
-"""The measurements of docs/model.md ("Measurements") on a Record."""
+"""The measurements of docs/model.md ("Measurements") on a sampled record, for runs that do not
+measure themselves (the FMUs' own running measures are their outputs), and the throw number."""
 
 import numpy as np
 
@@ -23,8 +24,8 @@ def amplitudes_per_revolution(t, phi, v):
     return amplitudes
 
 
-def steady(record, window, g=9.81, beta=np.radians(15.0)):
-    """A_x, A_y, omega, k_p and the transport velocity over the last `window` seconds."""
+def steady(record, window):
+    """A_x, A_y, omega and the transport velocity over the last `window` seconds of a record."""
     t = record.column("t")
     sel = t >= t[-1] - window - 1e-12
     phi = record.column("phi")[sel]
@@ -34,17 +35,10 @@ def steady(record, window, g=9.81, beta=np.radians(15.0)):
     layers = [record.column(f"x_layer{i}")[sel] for i in range(1, 5)]
     span = t[sel][-1] - t[sel][0]
     v = float(np.mean([(x[-1] - x[0]) / span for x in layers]))
-    return {"A_x": a_x, "A_y": a_y, "omega": omega, "k_p": a_y * omega**2 / (g * np.cos(beta)), "v_transport": v}
+    return {"A_x": a_x, "A_y": a_y, "omega": omega, "v_transport": v}
 
 
-def transient(record, t_off):
-    """Maxima of |x - x0|, |y - y0|, |alpha - alpha0| in start-up and coasting; coasting time."""
-    t = record.column("t")
-    result = {}
-    for name in ("x", "y", "alpha"):
-        v = record.column(name)
-        dev = np.abs(v - v[0])
-        result[f"{name}_start_up"] = float(dev[t < t_off].max())
-        result[f"{name}_coasting"] = float(dev[t >= t_off].max())
-    result["coasting_time"] = float(t[-1] - t_off)
-    return result
+def throw_number(a_y, omega, parameters):
+    """The throw number k_p = A_y·omega² / (g·cos beta) of docs/model.md, with the screen's g and
+    beta from `parameters` (its start values by name)."""
+    return float(a_y * omega**2 / (parameters["g"] * np.cos(parameters["beta"])))

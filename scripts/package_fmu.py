@@ -31,7 +31,9 @@ def build_outputs(model, messages):
     if len(libraries) != 1:
         sys.exit(f"expected one cdylib named {model} in {messages}, found {len(libraries)}")
     package_id, library = libraries[0]
-    out_dirs = [r["out_dir"] for r in records if r.get("reason") == "build-script-executed" and r["package_id"] == package_id]
+    out_dirs = [
+        r["out_dir"] for r in records if r.get("reason") == "build-script-executed" and r["package_id"] == package_id
+    ]
     if len(out_dirs) != 1:
         sys.exit(f"expected one build-script run of {package_id} in {messages}, found {len(out_dirs)}")
     return Path(library), PLATFORMS[Path(library).suffix], Path(out_dirs[0])

@@ -9,10 +9,7 @@ import io
 import subprocess
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+import plotting
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -22,7 +19,7 @@ def main():
     out = subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     print(out)
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    fig, axes = plotting.pyplot().subplots(1, 2, figsize=(11, 4.5), sharey=True)
     for ax, feed in zip(axes, ["0.001", "0.4"]):
         for method, marker in [("events", "o"), ("rk4", "s")]:
             sel = [r for r in rows if r["feed"] == feed and r["method"] == method]
@@ -36,10 +33,7 @@ def main():
         ax.grid(alpha=0.3, which="both")
         ax.legend()
     axes[0].set_ylabel("largest body error against the reference [m]")
-    fig.tight_layout()
-    path = ROOT / "docs" / "figures" / "work-precision.png"
-    fig.savefig(path, dpi=110)
-    print(f"wrote {path}")
+    plotting.save(fig, "work-precision.png")
 
 
 if __name__ == "__main__":

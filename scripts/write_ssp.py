@@ -30,6 +30,9 @@ DEFAULT_CASE = "paper-11-0.2"
 # Long enough for the default switch-off at 15 s and the coasting after it (34.4 s, README).
 STOP_TIME = 50.0
 
+# The system's description in the SSD.
+SYSTEM = "The suspended screen driven by its induction motor: the moment-speed loop closed between the two FMUs"
+
 
 def model_description(fmu):
     with zipfile.ZipFile(FMU / f"{fmu}.fmu") as z:
@@ -53,7 +56,7 @@ def units(roots, used):
         unit = next(u for r in roots for u in r.iter("Unit") if u.get("name") == name)
         base = unit.find("BaseUnit")
         exponents = "".join(f" {k}={quoteattr(v)}" for k, v in sorted(base.attrib.items())) if base is not None else ""
-        lines.append(f'    <ssc:Unit name={quoteattr(name)}><ssc:BaseUnit{exponents}/></ssc:Unit>')
+        lines.append(f"    <ssc:Unit name={quoteattr(name)}><ssc:BaseUnit{exponents}/></ssc:Unit>")
     return "\n".join(lines)
 
 
@@ -71,11 +74,14 @@ def system_description():
         connectors += [connector(v, "output", types[v][1]) for v in outputs]
         for v, (source, output) in inputs.items():
             connections.append(
-                f'<ssd:Connection startElement="{source}" startConnector="{output}" endElement="{name}" endConnector="{v}"/>'
+                f'<ssd:Connection startElement="{source}" startConnector="{output}" '
+                f'endElement="{name}" endConnector="{v}"/>'
             )
         for v in outputs:
             shown.append(connector(f"{name}_{v}", "output", types[v][1]))
-            connections.append(f'<ssd:Connection startElement="{name}" startConnector="{v}" endConnector="{name}_{v}"/>')
+            connections.append(
+                f'<ssd:Connection startElement="{name}" startConnector="{v}" endConnector="{name}_{v}"/>'
+            )
         elements.append(
             f'      <ssd:Component name="{name}" source="resources/{fmu}.fmu" type="application/x-fmu-sharedlibrary">\n'
             "        <ssd:Connectors>\n"
@@ -89,7 +95,7 @@ def system_description():
        unconnected input the source of the connection read before it, so the screen's inputs
        Q_x and Q_y (left at their start values) are not declared. The system's outputs show the
        quantities of the main job's summary. -->
-  <ssd:System name="ScreenDrive" description="The suspended screen driven by its induction motor: the moment-speed loop closed between the two FMUs">
+  <ssd:System name="ScreenDrive" description="{SYSTEM}">
     <ssd:Connectors>
 {"".join(f"      {c}{chr(10)}" for c in shown)}    </ssd:Connectors>
     <!-- The paper's ten steady cases are the parameter sets resources/paper-<m_n>-<feed>.ssv

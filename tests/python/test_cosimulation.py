@@ -6,8 +6,9 @@ import json
 import subprocess
 import sys
 
-import master
 import numpy as np
+
+import master
 from conftest import DATA, ROOT
 
 H = 1e-3
@@ -58,8 +59,9 @@ def run(slave, t0, steps):
 
 def test_a_state_serialized_in_one_process_continues_in_another(fmu_path, tmp_path):
     state_file = tmp_path / "state.bin"
-    code = CONTINUE.format(tests=str(ROOT / "tests" / "python"), scripts=str(ROOT / "scripts"), fmu=fmu_path,
-                           state_file=str(state_file))
+    code = CONTINUE.format(
+        tests=str(ROOT / "tests" / "python"), scripts=str(ROOT / "scripts"), fmu=fmu_path, state_file=str(state_file)
+    )
     child = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     expected = json.loads(child.stdout)
     slave = master.Slave(fmu_path, "parent")

@@ -1,24 +1,78 @@
-"""The two FMUs coupled three ways agree at a 1 ms communication step: the fmpy master, the
-libcosim engine (scripts/osp/) and the monolithic run with the motor inside the screen's
-integrator. Steady speed within 0.5 %, steady amplitudes within 2 %, start-up maxima within
-10 %; and the main command writes its CSV, its PNG and its summary."""
+"""How the two FMUs are coupled (scripts/master.py), and what the coupled pair gives.
 
+At each communication point the drive reads the screen's speed and the screen the drive's
+moment: the Kloss law's moment is its law of the speed the screen gave, and over a step the
+screen's drive work W_drive (docs/model.md, W_drive' = M·phi') grows by the moment it was given
+times its rotation, plus, with output derivatives, the part of the moment's rate (dM/dt of the
+drive, which the Kloss law makes of the screen's d omega/dt). Three couplings at 1 ms agree with
+the monolithic run within the README's step study; the main command's CSV, summary and scenarios
+are those of its run."""
+
+import csv
 import json
+import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
+
+import cosim_study
+import libcosim_run
+import main as main_job
+import master
 from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import cosim_study  # noqa: E402
-import libcosim_run  # noqa: E402
-import main as main_job  # noqa: E402
-
+H = 1e-3
 # A shortened start-up: the resonance is passed within 1 s, the steady state is measured over
 # the 2 s before the (late) switch-off.
 T_OFF = STOP = 10.0
 STEP_NS = 1_000_000
+QUANTITIES = ("omega", "A_x", "A_y", "x_start_up", "y_start_up", "alpha_start_up")
+# README, "The communication step": at 1 ms the largest deviation of any figure from the
+# monolithic run is 0.0 % with output derivatives (fmpy), 0.2 % (dq) and 0.4 % (Kloss) with the
+# inputs held (libcosim, its feedthrough one step late); twice to five times that, for the
+# shortened case.
+TOLERANCE = {"fmpy": 0.005, "libcosim": 0.01}
+
+
+def kloss_pair(fmu_path, motor_path, derivatives):
+    screen = master.Slave(fmu_path, "screen")
+    motor = master.Slave(motor_path, "motor", {"drive_model": 1, "t_off": 1e6})
+    try:
+        return master.run(screen, motor, 2.0, H, derivatives=derivatives, extra=["W_drive"])
+    finally:
+        screen.close()
+        motor.close()
+
+
+def work_beyond_the_held_moment(record):
+    """Per step: the screen's drive work less the moment at the step's start times its rotation,
+    and the part of a moment changing linearly to the next point's, 1/2·dM·dphi."""
+    moment, phi = record.column("M"), record.column("phi")
+    beyond = np.diff(record.column("W_drive")) - moment[:-1] * np.diff(phi)
+    return beyond, 0.5 * np.diff(moment) * np.diff(phi)
+
+
+def test_the_drive_reads_the_screens_speed_and_the_screen_the_drives_moment(fmu_path, motor_path):
+    record = kloss_pair(fmu_path, motor_path, derivatives=False)
+    law = master.kloss(motor_path)
+    expected = [law(0.0, omega) for omega in record.column("omega")]
+    # the same expression as the FMU's (test_motor.py checks it to 1e-12)
+    assert record.column("drive_M") == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert np.array_equal(record.column("M"), record.column("drive_M"))
+    # With M held, W_drive − M·phi is a linear invariant of the step, which every Runge–Kutta
+    # step keeps exactly: the difference is rounding.
+    beyond, _ = work_beyond_the_held_moment(record)
+    assert np.max(np.abs(beyond)) <= 1e-9 * np.max(np.abs(np.diff(record.column("W_drive"))))
+
+
+def test_output_derivatives_extrapolate_the_moment_over_the_step(fmu_path, motor_path):
+    beyond, linear = work_beyond_the_held_moment(kloss_pair(fmu_path, motor_path, derivatives=True))
+    # dM/dt·∫tau·omega dtau against 1/2·dM·dphi: both take the moment linear over the step and the
+    # latter omega constant, which at 1 ms in the start-up differ by about 2 %; a moment held
+    # (no derivative passed either way) gives 0.
+    assert float(beyond @ linear / (linear @ linear)) == pytest.approx(1.0, abs=0.05)
 
 
 @pytest.fixture(scope="module", params=["dq", "kloss"])
@@ -35,36 +89,51 @@ def runs(request):
 @pytest.mark.parametrize("run", ["fmpy", "libcosim"])
 def test_the_cosimulations_agree_with_the_monolithic_run(runs, run):
     reference, m = runs["monolithic"], runs[run]
-    for quantity, tolerance in [("omega", 0.005), ("A_x", 0.02), ("A_y", 0.02), ("x_start_up", 0.10),
-                                ("y_start_up", 0.10), ("alpha_start_up", 0.10)]:
-        assert m[quantity] == pytest.approx(reference[quantity], rel=tolerance), (run, quantity, m, reference)
-
-
-def test_the_two_engines_agree_with_each_other(runs):
-    for quantity in ("omega", "A_x", "A_y", "x_start_up", "y_start_up", "alpha_start_up"):
-        assert runs["fmpy"][quantity] == pytest.approx(runs["libcosim"][quantity], rel=0.02), quantity
+    for quantity in QUANTITIES:
+        assert m[quantity] == pytest.approx(reference[quantity], rel=TOLERANCE[run]), (run, quantity, m, reference)
 
 
 def run_main(tmp_path, *args):
     command = [sys.executable, str(ROOT / "scripts" / "main.py"), "--out", str(tmp_path), *args]
-    return subprocess.run(command, capture_output=True, text=True, check=True).stdout
+    out = subprocess.run(command, capture_output=True, text=True, check=True).stdout
+    with open(tmp_path / "main.csv") as f:
+        rows = list(csv.reader(f))
+    table = np.array(rows[1:], dtype=float)
+    return out, {name: table[:, i] for i, name in enumerate(rows[0])}
 
 
-def test_the_main_command_writes_its_csv_png_and_summary(tmp_path):
-    out = run_main(tmp_path, "--t-off", "2", "--stop", "3")
-    header = (tmp_path / "main.csv").read_text().splitlines()[0].split(",")
-    for column in ("t", "M", "omega", "x", "y", "alpha", "drive_I_s"):
-        assert column in header
+def printed(out, line, label):
+    """The number after `label = ` in the main command's summary line that starts with `line`
+    (or after `line: ` itself)."""
+    text = next(row for row in out.splitlines() if row.startswith(line))
+    match = re.search(rf"(?:^|\s){re.escape(label)} = (\S+)" if label else rf"^{re.escape(line)}: (\S+)", text)
+    return float(match.group(1))
+
+
+def test_the_main_command_summarises_its_own_run(tmp_path):
+    out, c = run_main(tmp_path, "--t-off", "2", "--stop", "3")
     assert (tmp_path / "main.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    for line in ("steady (0 s to 2 s): A_x =", "start-up maxima:", "coasting maxima:", "coasting time:",
-                 "peak motor moment:", "peak stator current:"):
-        assert line in out, out
+    assert np.array_equal(c["M"], c["drive_M"]), "the screen takes the drive's moment"
+    at_off = np.nonzero(c["t"] <= 2.0 + 1e-9)[0][-1]
+    assert printed(out, "steady", "A_x") == pytest.approx(c["A_x"][at_off], abs=5e-6)
+    assert printed(out, "start-up maxima", "y") == pytest.approx(c["y_max"][at_off], abs=5e-6)
+    assert printed(out, "coasting maxima", "alpha") == pytest.approx(c["alpha_max_since"][-1], abs=5e-6)
+    assert printed(out, "coasting time", None) == pytest.approx(c["t"][-1] - 2.0, abs=5e-3)
+    assert printed(out, "peak motor moment", None) == pytest.approx(c["drive_M_peak"][-1], abs=0.05)
+    # the supply off, the stator carries no current
+    assert np.max(np.abs(c["drive_I_s"][c["t"] >= 2.5])) < 1e-2
 
 
 def test_scenarios_by_name_and_by_file(tmp_path):
-    out = run_main(tmp_path, "--scenario", "braked-stop", "--t-off", "2", "--stop", "3")
+    out, c = run_main(tmp_path, "--scenario", "braked-stop", "--t-off", "2", "--stop", "3")
     assert "coasting maxima against free coasting:" in out, out
+    # DC injection after the switch-off: a stator current and a braking moment (against omega)
+    after = c["t"] >= 2.5
+    assert np.mean(np.abs(c["drive_I_s"][after])) > 1.0
+    assert np.all(c["M"][after] * c["omega"][after] <= 0.0)
     scenario = tmp_path / "case.json"
     scenario.write_text(json.dumps({"screen": {"feed_ratio": 0.1}, "motor": {"drive_model": 1}, "stop": 2.5}))
-    out = run_main(tmp_path, "--scenario", str(scenario), "--t-off", "2")
-    assert "feed 0.1, kloss motor" in out and "simulated 2.50 s" in out, out
+    out, c = run_main(tmp_path, "--scenario", str(scenario), "--t-off", "2")
+    assert "feed 0.1, kloss motor" in out, out
+    assert c["t"][-1] == pytest.approx(2.5)
+    assert not np.any(c["drive_I_s"]), "the Kloss law has no current"

@@ -3,10 +3,11 @@
 0.5 ms: the amplitudes per revolution and the mean speed and transport velocity over the last
 2 s, and the maxima of the deviations from rest since the start and since t_since."""
 
-import master
-import measure
 import numpy as np
 import pytest
+
+import master
+import measure
 
 STOP, T_SINCE, STEP = 6.0, 4.0, 5e-4
 
@@ -29,8 +30,13 @@ def test_the_window_measures_are_those_of_the_sampled_run(record):
     v = (feed[window][-1] - feed[window][0]) / 2.0
     phi = record.column("phi")[window]
     omega = (phi[-1] - phi[0]) / 2.0
-    for name, expected in (("A_x", sampled["A_x"]), ("A_y", sampled["A_y"]), ("omega_mean", omega),
-                           ("omega_mean", sampled["omega"]), ("v_transport_mean", v)):
+    for name, expected in (
+        ("A_x", sampled["A_x"]),
+        ("A_y", sampled["A_y"]),
+        ("omega_mean", omega),
+        ("omega_mean", sampled["omega"]),
+        ("v_transport_mean", v),
+    ):
         assert record.column(name)[-1] == pytest.approx(expected, rel=5e-3), name
 
 

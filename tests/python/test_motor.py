@@ -6,8 +6,9 @@ default) meets the data sheet."""
 
 import math
 
-import master
 import pytest
+
+import master
 from conftest import built, check_package
 
 # The default machine (4A112MA6, crates/drives/README.md) as the FMU's start values give it.
@@ -40,7 +41,7 @@ def double_cage_moment(s):
     """|M(s)| of the double cage's equivalent circuit: both cages in parallel behind L_m."""
     w = 2 * math.pi * F
     r_s, l_ls, l_m = DOUBLE_STATOR
-    y_r = sum(s / (r + 1j * s * w * l) for r, l in DOUBLE_CAGES)
+    y_r = sum(s / (r + 1j * s * w * ell) for r, ell in DOUBLE_CAGES)
     z_p = 1 / (1 / (1j * w * l_m) + y_r)
     e = U / math.sqrt(3) * z_p / (r_s + 1j * w * l_ls + z_p)
     return 3 * P * abs(e) ** 2 * y_r.real / w

@@ -1,13 +1,8 @@
 """The paper reproduction's generator on its reduced set (two steady cases, one transient, one
 half-turn, through the FMU on a local Dask cluster), checked against the paper's numbers."""
 
-import sys
-
-from conftest import ROOT
-
-sys.path.insert(0, str(ROOT / "scripts"))
-import paper_data as paper  # noqa: E402
-import reproduce  # noqa: E402
+import paper_data as paper
+import reproduce
 
 # The coasting time is chaotic (docs/model.md): over the full run's ensemble of switch-off times
 # (docs/paper-reproduction.md, Table 1) it scatters by a few seconds; a single run is checked
@@ -16,8 +11,20 @@ COASTING_BAND = 0.2
 
 
 def test_reduced_reproduction(fmu_path, tmp_path):
-    a = reproduce.main(["--reduced", "--no-cache", "--workers", "2", "--fmu", fmu_path,
-                        "--cache", str(tmp_path / "cache"), "--doc", str(tmp_path / "paper-reproduction.md")])
+    a = reproduce.main(
+        [
+            "--reduced",
+            "--no-cache",
+            "--workers",
+            "2",
+            "--fmu",
+            fmu_path,
+            "--cache",
+            str(tmp_path / "cache"),
+            "--doc",
+            str(tmp_path / "paper-reproduction.md"),
+        ]
+    )
     text = (tmp_path / "paper-reproduction.md").read_text()
     assert text.startswith("# The paper reproduced through the FMU")
     assert "scripts/reproduce.py --reduced" in text

@@ -8,25 +8,45 @@ and is replaced the same way when a change of the model is meant to change the r
 """
 
 import numpy as np
-from conftest import DATA
 from fmpy import simulate_fmu
 from fmpy.util import read_csv
+
+import master
+from conftest import DATA
 
 # Per column: the largest difference accepted (SI units). About 1 % of each quantity's swing
 # in steady operation, and of the energies over the run.
 TOLERANCES = {
-    "x": 3e-5, "y": 3e-5, "alpha": 3e-5, "phi": 1e-2, "omega": 1e-1,
-    "x_dot": 3e-3, "y_dot": 3e-3, "alpha_dot": 3e-3,
-    "S1": 30.0, "S2": 30.0, "P": 10.0, "F_sieve": 80.0, "v_transport": 5e-3,
-    "x_layer1": 1e-3, "x_layer2": 1e-3, "x_layer3": 1e-3, "x_layer4": 1e-3,
-    "E_mech": 1.0, "W_drive": 1.0, "D_bearing": 1.0, "D_rope": 1.0, "D_impact": 1.0, "D_friction": 1.0,
+    "x": 3e-5,
+    "y": 3e-5,
+    "alpha": 3e-5,
+    "phi": 1e-2,
+    "omega": 1e-1,
+    "x_dot": 3e-3,
+    "y_dot": 3e-3,
+    "alpha_dot": 3e-3,
+    "S1": 30.0,
+    "S2": 30.0,
+    "P": 10.0,
+    "F_sieve": 80.0,
+    "v_transport": 5e-3,
+    "x_layer1": 1e-3,
+    "x_layer2": 1e-3,
+    "x_layer3": 1e-3,
+    "x_layer4": 1e-3,
+    "E_mech": 1.0,
+    "W_drive": 1.0,
+    "D_bearing": 1.0,
+    "D_rope": 1.0,
+    "D_impact": 1.0,
+    "D_friction": 1.0,
     # The feed elements fly a few millimetres above the sieve.
     **{f"y_{i}{j}": 1e-4 for i in range(1, 5) for j in range(1, 5)},
     **{f"y_sieve{j}": 3e-5 for j in range(1, 5)},
     # The running measures: amplitudes and maxima as the displacements, means as their quantities.
-    **{q: 3e-5 for q in ("A_x", "A_y", "A_x_rev", "A_y_rev", "x_max", "y_max", "alpha_max", "x_max_since",
-                         "y_max_since", "alpha_max_since")},
-    "omega_mean": 1e-1, "v_transport_mean": 5e-3,
+    **{q: 3e-5 for q in master.SCREEN_MEASURES if not q.endswith("_mean")},
+    "omega_mean": 1e-1,
+    "v_transport_mean": 5e-3,
 }
 
 
@@ -40,7 +60,7 @@ def test_the_default_experiment_matches_the_reference(fmu_path):
     for name in outputs:
         deviation = np.abs(result[name] - reference[name])
         worst = int(np.argmax(deviation))
-        assert deviation[worst] <= TOLERANCES[name], (
-            f"{name} at t = {result['time'][worst]}: {result[name][worst]} vs reference {reference[name][worst]}"
-        )
+        assert (
+            deviation[worst] <= TOLERANCES[name]
+        ), f"{name} at t = {result['time'][worst]}: {result[name][worst]} vs reference {reference[name][worst]}"
     assert np.all(np.isfinite(result["omega"])) and result["omega"][-1] < -50, "the drive runs the vibrator up"

@@ -4,19 +4,17 @@ the default experiment and the paper's ten cases as the main job's start values;
 12 s at 1 ms under its bound parameter set, it gives the steady speed, the steady amplitudes
 and the start-up maxima of the project's fmpy master (scripts/master.py) within 0.5 %."""
 
-import sys
 import xml.etree.ElementTree as ET
 import zipfile
 
 import numpy as np
 import pytest
-from conftest import ROOT
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd, read_ssv
 
-sys.path.insert(0, str(ROOT / "scripts"))
-import main as main_job  # noqa: E402
-from measure import amplitude_per_revolution  # noqa: E402
+import main as main_job
+from conftest import ROOT
+from measure import amplitude_per_revolution
 
 SSP = ROOT / "target" / "fmu" / "ScreenDrive.ssp"
 STOP, STEP, WINDOW = 12.0, 1e-3, 2.0
@@ -52,7 +50,9 @@ def test_the_ssp_declares_the_pair_its_experiment_and_the_papers_cases(ssp):
     assert {("motor", "M", "screen", "M"), ("screen", "omega", "motor", "omega")} <= links
     for element in ssd.system.elements:
         inputs = [c.name for c in element.connectors if c.kind == "input"]
-        assert all((element.name, i) in {(l[2], l[3]) for l in links} for i in inputs), "every input is connected"
+        assert all(
+            (element.name, i) in {(link[2], link[3]) for link in links} for i in inputs
+        ), "every input is connected"
     with zipfile.ZipFile(ssp) as z:
         root = ET.fromstring(z.read("SystemStructure.ssd"))
         names = z.namelist()

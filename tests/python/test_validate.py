@@ -3,8 +3,9 @@
 import subprocess
 import sys
 
-from conftest import ROOT, check_package
 from fmpy import read_model_description
+
+from conftest import ROOT, check_package
 
 
 def test_fmpy_finds_no_problems_and_the_package_is_complete(fmu_path):
@@ -15,7 +16,9 @@ def test_packaging_is_reproducible(fmu_path, tmp_path):
     messages = [ROOT / "target" / "fmu" / f"SuspendedScreen{platform}.cargo.json" for platform in ("", ".win64")]
     copies = [tmp_path / "a.fmu", tmp_path / "b.fmu"]
     for copy in copies:
-        subprocess.run([sys.executable, "scripts/package_fmu.py", "SuspendedScreen", copy, *messages], cwd=ROOT, check=True)
+        subprocess.run(
+            [sys.executable, "scripts/package_fmu.py", "SuspendedScreen", copy, *messages], cwd=ROOT, check=True
+        )
     original = open(fmu_path, "rb").read()
     assert copies[0].read_bytes() == copies[1].read_bytes() == original
 

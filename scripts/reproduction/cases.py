@@ -1,108 +1,34 @@
-"""The single cases of the paper reproduction, each a pure function of a JSON-able spec, run
-through the SuspendedScreen FMU (fmpy) with the Kloss drive in the loop. They run on Dask
-workers: nothing here touches the report, and each returns plain numbers (and short traces).
+"""The kinds of case the reproduction runs, each a pure function of a JSON-able spec and the FMUs
+(paths, or their bytes on a remote cluster), run on Dask workers by `run_task`. The steady and
+transient cases are co-simulations (`cosim`); a half-turn trial is a constant moment and no drive
+FMU, stepped at FINE_STEP to stop in time. Only the feed's flights (and the column figures'
+traces) are read from samples, taken every FINE_STEP over the steady window."""
 
-Every case is a co-simulation on `master.run`: the screen and the InductionMotor FMU with its
-Kloss law (drive_model 1), each input extrapolated with the other FMU's output derivative
-(d omega/dt, dM/dt), at the communication step of scripts/main.py; a half-turn trial (a
-constant moment, no drive FMU) steps at FINE_STEP to stop in time. The figures are the
-screen's own measures, sampled inside the FMU from its dense output whatever the step; only
-the feed's flights (and the column figures' traces) are read from samples, taken every
-FINE_STEP over the steady window.
-"""
-
-import functools
-import hashlib
 import math
-import os
-import tempfile
 
 import numpy as np
-from fmpy import read_model_description
 
 import master
+import measure
+from reproduction.cosim import FINE_STEP, cosimulate, drive_sense, fmu_file, row_at, screen_parameters, start_values
 
-# The communication step, and the finer one for FINE_FOR s after each switching of the supply
-# (the start and the switch-off), as scripts/main.py.
-STEP = 1e-2
-FINE_STEP, FINE_FOR = 1e-3, 0.5
 # the steady window [10, 12] s, sampled every FINE_STEP for the feed's load on the sieve
 STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
 COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
-J_CN_20 = 0.15  # docs/model.md: the 20 kg case needs J_cn = 0.15 kg·m²
-MR_INCREASED = {11.0: 0.2, 20.0: 0.3}  # docs/model.md: the "increased resistance" of Table 3
-KLOSS = 1  # the motor FMU's drive_model of the Kloss law
-# a spec's drive keys -> the motor FMU's parameters
-DRIVE_PARAMETERS = {"omega_s": "omega_s", "m_k": "M_k", "s_k": "s_k", "sense": "sense"}
-
-_FMU_FILES = {}
 
 
-def fmu_file(fmu):
-    """A path to the FMU: `fmu` is a path, or the FMU's bytes (a remote cluster gets those)."""
-    if isinstance(fmu, (str, os.PathLike)):
-        return str(fmu)
-    key = hashlib.sha256(fmu).hexdigest()
-    if key not in _FMU_FILES or not os.path.exists(_FMU_FILES[key]):
-        fd, path = tempfile.mkstemp(suffix=".fmu", prefix="repro-")
-        with os.fdopen(fd, "wb") as f:
-            f.write(fmu)
-        _FMU_FILES[key] = path
-    return _FMU_FILES[key]
-
-
-@functools.lru_cache(maxsize=None)
-def default(path, name):
-    """The start value of a variable in the FMU's modelDescription."""
-    v = next(v for v in read_model_description(path).modelVariables if v.name == name)
-    return float(v.start)
-
-
-def start_values(spec, screen_fmu):
-    """Screen start values of a spec: unbalance, feed and any overridden parameters."""
-    m_n = float(spec["m_n"])
-    start = {"m_n": m_n, "feed_ratio": float(spec["feed"])}
-    if m_n > 15.0:
-        start["J_cn"] = J_CN_20
-    for name, value in spec.get("params", {}).items():
-        start[name] = value
-    if "J_cn_scale" in spec.get("scale", {}):
-        start["J_cn"] = start.get("J_cn", default(screen_fmu, "J_cn")) * spec["scale"]["J_cn_scale"]
-    return start
-
-
-def drive_sense(spec, motor_fmu):
-    return float(spec.get("drive", {}).get("sense", default(motor_fmu, "sense")))
-
-
-def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
-    """Kloss drive and screen from the rest state to `stop`, the supply off at `t_off` (from
-    when the screen's `*_max_since` count), on master.run with `options`: its Record."""
-    screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
-    screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
-    motor_start = {"drive_model": KLOSS, "t_off": t_off}
-    motor_start.update((DRIVE_PARAMETERS[k], v) for k, v in spec.get("drive", {}).items())
-    motor = master.Slave(motor_fmu, "motor", motor_start)
-    points = master.grid(stop, STEP, FINE_STEP, (0.0, t_off) + tuple(fine_from), FINE_FOR)
-    try:
-        return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
-    finally:
-        screen.close()
-        motor.close()
-
-
-def row_at(arr, t):
-    return arr[int(np.argmin(np.abs(arr[:, 0] - t)))]
-
-
-def window(names, row, g=9.81, beta=math.radians(15.0)):
-    """The screen's measures over the 2 s before `row`, and the throw number k_p of docs/model.md."""
+def window(names, row, parameters):
+    """The screen's measures over the 2 s before `row`, and the throw number k_p."""
     a_y, omega = row[names.index("A_y")], row[names.index("omega_mean")]
-    return {"A_x": float(row[names.index("A_x")]), "A_y": float(a_y), "omega": float(omega),
-            "k_p": float(a_y * omega**2 / (g * math.cos(beta))),
-            "v_transport": float(row[names.index("v_transport_mean")])}
+    return {
+        "A_x": float(row[names.index("A_x")]),
+        "A_y": float(a_y),
+        "omega": float(omega),
+        "k_p": measure.throw_number(a_y, omega, parameters),
+        "v_transport": float(row[names.index("v_transport_mean")]),
+    }
 
 
 def steady_case(spec, fmu):
@@ -113,15 +39,18 @@ def steady_case(spec, fmu):
     record = cosimulate(fmu, spec, stop, stop, fine_from=STEADY_FINE, extra=extra)
     names, arr = record.names, record.array()
     t = arr[:, 0]
-    windows = [window(names, row_at(arr, end)) for end in np.arange(12.0, stop + 1e-9, 2.0)]
+    parameters = screen_parameters(spec, fmu_file(fmu[0]))
+    windows = [window(names, row_at(arr, end), parameters) for end in np.arange(12.0, stop + 1e-9, 2.0)]
     out = dict(windows[0])
     out["windows"] = windows
     sel = (t >= 10.0 - 1e-9) & (t <= 12.0 + 1e-9)
     out.update(stroke_measures(arr[sel], names))
     if spec.get("trace"):
         keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
-        out["trace"] = {n: arr[keep, names.index(n)].tolist()
-                        for n in ("t", "x", "y", "alpha", "phi", "F_sieve") + tuple(COLUMN_OUTPUTS)}
+        out["trace"] = {
+            n: arr[keep, names.index(n)].tolist()
+            for n in ("t", "x", "y", "alpha", "phi", "F_sieve") + tuple(COLUMN_OUTPUTS)
+        }
         out["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in COLUMN_OUTPUTS}
     return out
 
@@ -133,7 +62,7 @@ def stroke_measures(arr, names):
     to the waveform's mean magnitude. A single-stroke motion repeats every revolution (d1
     small); a double-stroke one every two (d2 < d1). Also: the share of time the sieve carries
     less than a tenth of the feed's mean load (the feed mostly in flight)."""
-    t, phi, f = arr[:, 0], arr[:, names.index("phi")], arr[:, names.index("F_sieve")]
+    phi, f = arr[:, names.index("phi")], arr[:, names.index("F_sieve")]
     turn = -phi / (2 * np.pi) if phi[-1] < phi[0] else phi / (2 * np.pi)
     first, last = math.ceil(turn[0]), math.floor(turn[-1])
     grid = 64
@@ -174,7 +103,7 @@ def half_turn_trial(fmu, spec, moment, sense):
     with a constant moment no later swing gets further."""
     screen_fmu = fmu_file(fmu[0])
     screen = master.Slave(screen_fmu, "screen", start_values(spec, screen_fmu))
-    beta = float(spec.get("params", {}).get("beta", default(screen_fmu, "beta")))
+    beta = screen_parameters(spec, screen_fmu)["beta"]
 
     def over_the_top(row):
         # the unbalance hangs at phi + beta = -pi/2; the top is -3pi/2 (negative sense) or +pi/2
@@ -205,9 +134,9 @@ def half_turn_trial(fmu, spec, moment, sense):
 
 def half_turn_case(spec, fmu):
     """The minimal constant moment for the first half-turn, by bisection to `tol` N·m."""
-    m_n = float(spec["m_n"])
+    p = screen_parameters(spec, fmu_file(fmu[0]))
     sense = drive_sense(spec, fmu_file(fmu[1]))
-    weight = m_n * 9.81 * 0.1
+    weight = p["m_n"] * p["g"] * p["e"]  # the unbalance's static moment arm times its weight
     tol = float(spec.get("tol", 0.01))
     lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(spec.get("params", {}).get("M_r", 0.0)) + 0.5
     trials = 0
@@ -226,14 +155,17 @@ def half_turn_case(spec, fmu):
     return {"M_min": float(hi), "M_fail": float(lo), "trials": trials}
 
 
+def half_turn_trial_case(spec, fmu):
+    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(spec, fmu_file(fmu[1])))
+
+
+KINDS = {
+    "steady": steady_case,
+    "transient": transient_case,
+    "half_turn": half_turn_case,
+    "half_turn_trial": half_turn_trial_case,
+}
+
+
 def run_task(spec, fmu):
-    kind = spec["kind"]
-    if kind == "steady":
-        return steady_case(spec, fmu)
-    if kind == "transient":
-        return transient_case(spec, fmu)
-    if kind == "half_turn":
-        return half_turn_case(spec, fmu)
-    if kind == "half_turn_trial":
-        return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(spec, fmu_file(fmu[1])))
-    raise ValueError(kind)
+    return KINDS[spec["kind"]](spec, fmu)

@@ -1,0 +1,25 @@
+"""Figures of the scripts: matplotlib on its file backend, and a figure saved under docs/figures/."""
+
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def pyplot():
+    """matplotlib.pyplot drawing to files only (no display needed)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def save(fig, path, dpi=110):
+    """Lays `fig` out, writes it to `path` (a name under docs/figures/, or a path) and closes it."""
+    path = ROOT / "docs" / "figures" / path if isinstance(path, str) else path
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    pyplot().close(fig)
+    print(f"wrote {path}")
+    return path

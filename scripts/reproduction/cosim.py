@@ -1,0 +1,71 @@
+"""One case's co-simulation on a Dask worker: the SuspendedScreen FMU with the InductionMotor
+FMU's Kloss law (drive_model 1) in the loop on `master.run`, each input extrapolated with the
+other FMU's output derivative (d omega/dt, dM/dt), at the communication step of scripts/main.py.
+The figures are the screen's own measures, sampled inside the FMU from its dense output whatever
+the step. Nothing here touches the report: a case returns plain numbers (and short traces)."""
+
+import hashlib
+import os
+import tempfile
+
+import numpy as np
+
+import master
+import paper_cases
+
+# The communication step, and the finer one for FINE_FOR s after each switching of the supply
+# (the start and the switch-off), as scripts/main.py.
+STEP = 1e-2
+FINE_STEP, FINE_FOR = 1e-3, 0.5
+KLOSS = 1  # the motor FMU's drive_model of the Kloss law
+
+_FMU_FILES = {}
+
+
+def fmu_file(fmu):
+    """A path to the FMU: `fmu` is a path, or the FMU's bytes (a remote cluster gets those)."""
+    if isinstance(fmu, str | os.PathLike):
+        return str(fmu)
+    key = hashlib.sha256(fmu).hexdigest()
+    if key not in _FMU_FILES or not os.path.exists(_FMU_FILES[key]):
+        fd, path = tempfile.mkstemp(suffix=".fmu", prefix="repro-")
+        with os.fdopen(fd, "wb") as f:
+            f.write(fmu)
+        _FMU_FILES[key] = path
+    return _FMU_FILES[key]
+
+
+def start_values(spec, screen_fmu):
+    """Screen start values of a spec: the paper's case and any overridden parameters."""
+    start = paper_cases.screen_start(spec["m_n"], spec["feed"])
+    start.update(spec.get("params", {}))
+    if "J_cn_scale" in spec.get("scale", {}):
+        start["J_cn"] = start.get("J_cn", master.defaults(screen_fmu)["J_cn"]) * spec["scale"]["J_cn_scale"]
+    return start
+
+
+def screen_parameters(spec, screen_fmu):
+    """Every screen parameter of a spec's run: its start values over the FMU's defaults."""
+    return {**master.defaults(screen_fmu), **start_values(spec, screen_fmu)}
+
+
+def drive_sense(spec, motor_fmu):
+    return float(spec.get("drive", {}).get("sense", master.defaults(motor_fmu)["sense"]))
+
+
+def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
+    """Kloss drive and screen from the rest state to `stop`, the supply off at `t_off` (from
+    when the screen's `*_max_since` count), on master.run with `options`: its Record."""
+    screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
+    screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
+    motor = master.Slave(motor_fmu, "motor", {"drive_model": KLOSS, "t_off": t_off, **spec.get("drive", {})})
+    points = master.grid(stop, STEP, FINE_STEP, (0.0, t_off) + tuple(fine_from), FINE_FOR)
+    try:
+        return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
+    finally:
+        screen.close()
+        motor.close()
+
+
+def row_at(arr, t):
+    return arr[int(np.argmin(np.abs(arr[:, 0] - t)))]

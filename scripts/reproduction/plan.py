@@ -1,0 +1,60 @@
+"""The cases of the reproduction as JSON-able specs (what `cases.run_task` takes), their keys in
+the results, and the context the report's sections share."""
+
+import json
+from dataclasses import dataclass, field
+
+import paper_cases
+
+T_OFFS = [14.25, 14.5, 14.75, 15.0, 15.25, 15.5, 15.75]  # the ensemble of switch-off times
+SENS_T_OFFS = [14.75, 15.25]  # the (smaller) ensemble of the sensitivity runs
+SPEED_FEEDS = (0.001, 0.4)  # vibrator speed figures: 0 % and 40 % feed
+COLUMN_FEEDS = (0.1, 0.4)  # steady column figures: a light and a heavy feed
+STEADY_STOP = 20.0  # steady runs go on past 12 s for the window-to-window scatter
+
+
+@dataclass
+class Context:
+    """What the sections share: the runner (results by key, and more cases run on demand), the
+    run's options, the FMUs' start values, and what each section found (`a`, by section) for
+    the sections after it."""
+
+    runner: object
+    reduced: bool
+    fig_dir: object
+    screen: dict  # the screen FMU's start values by name
+    motor: dict  # the motor FMU's start values by name
+    a: dict = field(default_factory=dict)
+
+    @property
+    def results(self):
+        return self.runner.results
+
+
+def key(spec):
+    return json.dumps(spec, sort_keys=True)
+
+
+def steady_spec(m_n, feed, stop=STEADY_STOP, mod=None, trace=False):
+    s = {"kind": "steady", "m_n": m_n, "feed": feed, "stop": stop, **(mod or {})}
+    if trace:
+        s["trace"] = True
+    return s
+
+
+def transient_spec(m_n, feed, t_off, mod=None, trace=False):
+    s = {"kind": "transient", "m_n": m_n, "feed": feed, "t_off": t_off, **(mod or {})}
+    if trace:
+        s["trace"] = True
+    return s
+
+
+def half_turn_spec(m_n, feed, resistance, mod=None):
+    mod = json.loads(json.dumps(mod or {}))
+    params = dict(mod.pop("params", {}))
+    if resistance:
+        params["M_r"] = paper_cases.M_R_INCREASED[m_n]
+    s = {"kind": "half_turn", "m_n": m_n, "feed": feed, **mod}
+    if params:
+        s["params"] = params
+    return s
