@@ -35,8 +35,6 @@ import plotting
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu"
-# drive_model of the motor FMU: the Kloss law, the single-cage dq model, the double-cage dq model.
-MOTOR_CODES = {"kloss": 1, "dq": 2, "double-cage": 3}
 PAPER_CASES = [(m_n, feed) for m_n in paper_data.UNBALANCES for feed in paper_data.FEEDS]
 # The communication step (README, "The communication step"), s, and the finer step over
 # FINE_FOR seconds after each switching instant of the supply program, where the dq model's
@@ -52,7 +50,7 @@ def parse(argv):
     p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
     p.add_argument(
         "--motor",
-        choices=list(MOTOR_CODES),
+        choices=list(master.DRIVE_MODELS),
         default="double-cage",
         help="drive model of the motor FMU: kloss (docs/model.md's characteristic), dq (single cage), "
         "double-cage (the data sheet's starting moment)",
@@ -75,7 +73,7 @@ def parse(argv):
 def scenario(args):
     """Start values of both FMUs and the stop time: the options, then the scenario's own."""
     m_n, feed = args.unbalance, args.feed
-    motor = {"drive_model": MOTOR_CODES[args.motor], "t_off": args.t_off}
+    motor = {"drive_model": master.DRIVE_MODELS[args.motor], "t_off": args.t_off}
     name = args.scenario
     extra = {"screen": {}, "motor": {}}
     if name.startswith("paper-"):
@@ -247,7 +245,7 @@ def main(argv=None):
     args.out.mkdir(parents=True, exist_ok=True)
     case = scenario(args)
     t_off = case["motor"]["t_off"]
-    motor_name = [k for k, v in MOTOR_CODES.items() if v == case["motor"]["drive_model"]][0]
+    motor_name = [k for k, v in master.DRIVE_MODELS.items() if v == case["motor"]["drive_model"]][0]
     step = args.step or STEP
     derivatives = not args.hold
     record, wall = cosimulate(case, step, progress_bar(case["stop"]), derivatives, fine=args.step is None)

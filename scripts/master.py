@@ -185,6 +185,8 @@ SCREEN_MEASURES = [
     "alpha_max_since",
 ]
 DRIVE_OUTPUTS = ["M", "I_s", "P_el", "M_peak", "I_s_peak"]
+# The motor FMU's drive_model values: the Kloss law, the single-cage and the double-cage dq model.
+DRIVE_MODELS = {"kloss": 1, "dq": 2, "double-cage": 3}
 
 
 def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):

@@ -18,7 +18,7 @@ import master
 
 ROOT = Path(__file__).resolve().parent.parent
 CASES = [(11.0, 0.2), (11.0, 0.4), (20.0, 0.4)]
-MOTORS = list(main_job.MOTOR_CODES)
+MOTORS = list(master.DRIVE_MODELS)
 T_OFF = 15.0
 MOTOR = master.defaults(main_job.FMU / "InductionMotor.fmu")
 OMEGA_SYNC = 2 * math.pi * MOTOR["f"] / MOTOR["p"]  # the motor's synchronous speed, rad/s

@@ -17,7 +17,6 @@ import paper_cases
 # (the start and the switch-off), as scripts/main.py.
 STEP = 1e-2
 FINE_STEP, FINE_FOR = 1e-3, 0.5
-KLOSS = 1  # the motor FMU's drive_model of the Kloss law
 
 _FMU_FILES = {}
 
@@ -58,7 +57,9 @@ def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
     when the screen's `*_max_since` count), on master.run with `options`: its Record."""
     screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
     screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
-    motor = master.Slave(motor_fmu, "motor", {"drive_model": KLOSS, "t_off": t_off, **spec.get("drive", {})})
+    motor = master.Slave(
+        motor_fmu, "motor", {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": t_off, **spec.get("drive", {})}
+    )
     points = master.grid(stop, STEP, FINE_STEP, (0.0, t_off) + tuple(fine_from), FINE_FOR)
     try:
         return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)

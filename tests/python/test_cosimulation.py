@@ -22,7 +22,7 @@ def reference():
 
 def test_the_kloss_loop_reaches_the_cores_steady_state(fmu_path, motor_path):
     screen = master.Slave(fmu_path, "screen")
-    motor = master.Slave(motor_path, "kloss", {"drive_model": 1, "t_off": 1e6})
+    motor = master.Slave(motor_path, "kloss", {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": 1e6})
     try:
         record = master.run(screen, motor, 12.0, H)
     finally:

@@ -38,7 +38,7 @@ TOLERANCE = {"fmpy": 0.005, "libcosim": 0.01}
 
 def kloss_pair(fmu_path, motor_path, derivatives):
     screen = master.Slave(fmu_path, "screen")
-    motor = master.Slave(motor_path, "motor", {"drive_model": 1, "t_off": 1e6})
+    motor = master.Slave(motor_path, "motor", {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": 1e6})
     try:
         return master.run(screen, motor, 2.0, H, derivatives=derivatives, extra=["W_drive"])
     finally:
@@ -132,7 +132,9 @@ def test_scenarios_by_name_and_by_file(tmp_path):
     assert np.mean(np.abs(c["drive_I_s"][after])) > 1.0
     assert np.all(c["M"][after] * c["omega"][after] <= 0.0)
     scenario = tmp_path / "case.json"
-    scenario.write_text(json.dumps({"screen": {"feed_ratio": 0.1}, "motor": {"drive_model": 1}, "stop": 2.5}))
+    scenario.write_text(
+        json.dumps({"screen": {"feed_ratio": 0.1}, "motor": {"drive_model": master.DRIVE_MODELS["kloss"]}, "stop": 2.5})
+    )
     out, c = run_main(tmp_path, "--scenario", str(scenario), "--t-off", "2")
     assert "feed 0.1, kloss motor" in out, out
     assert c["t"][-1] == pytest.approx(2.5)

@@ -21,7 +21,7 @@ M_N = 3000.0 / abs(OMEGA_N)  # P_n/omega_n, N·m
 I_N = 3000.0 / (math.sqrt(3) * U * 0.81 * 0.76)  # P_n/(√3·U·eta_n·cos phi_n), A
 BREAKDOWN_DATA_SHEET = 2.2 * M_N  # M_max/M_n · M_n, N·m
 OMEGA_S = -2 * math.pi * F / P  # negative sense
-SINGLE, DOUBLE, KLOSS = {"drive_model": 2}, {"drive_model": 3}, {"drive_model": 1}
+SINGLE, DOUBLE, KLOSS = ({"drive_model": master.DRIVE_MODELS[m]} for m in ("dq", "double-cage", "kloss"))
 # The double cage's start values (crates/drives/README.md, "Double cage"): R_s, L_ls, L_m, then
 # (R, L) of the outer and the inner cage.
 DOUBLE_STATOR = tuple(MACHINE[f"double_{n}"] for n in ("R_s", "L_ls", "L_m"))
