@@ -15,6 +15,7 @@ import time
 from pathlib import Path
 
 import master
+import paper_cases
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -24,10 +25,7 @@ WINDOW = (8.0, 10.0)
 
 def window_factor(fmu, m_n, feed, step):
     """Simulated time over wall time of the master's loop in the steady window."""
-    start = {"m_n": m_n, "feed_ratio": feed}
-    if m_n > 15:
-        start["J_cn"] = 0.15  # the 20 kg unbalance's central inertia, as in scripts/main.py
-    screen = master.Slave(str(fmu), "screen", start)
+    screen = master.Slave(str(fmu), "screen", paper_cases.screen_start(m_n, feed))
     marks = {}
 
     def clock(t):

@@ -7,6 +7,7 @@ import paper_data as paper
 from reproduction.numbers import fmt, pct, rel
 from reproduction.plan import half_turn_spec, key
 
+RIGID_BASE = 0.7246  # docs/model.md: the first half-turn's moment on a rigid base, over m_n·g·e
 PAIR_STEP = 0.05  # N·m either side of the 40 % feed's moment, tried at 0 % feed (reduced set)
 
 
@@ -18,7 +19,8 @@ def plan(ctx):
 
 def pair(ctx, m_min):
     """The 40 % feed's moment ± PAIR_STEP tried at 0 % feed: (fails below and succeeds above, text)."""
-    trial = {"kind": "half_turn", "m_n": 11.0, "feed": 0.001, "params": {"M_r": paper_cases.M_R_INCREASED[11.0]}}
+    m_r = paper_cases.M_R_INCREASED[11.0]
+    trial = {"kind": "half_turn", "m_n": 11.0, "feed": 0.001, "params": {"M_r": m_r}}
     lo = dict(trial, kind="half_turn_trial", moment=m_min - PAIR_STEP)
     hi = dict(trial, kind="half_turn_trial", moment=m_min + PAIR_STEP)
     ctx.runner.run([lo, hi], "half-turn at 0 % feed")
@@ -26,7 +28,7 @@ def pair(ctx, m_min):
     return {
         "ok": bool((not below) and above),
         "text": (
-            f"11 kg, M_r = 0.2 N·m: the 40 % feed's minimal moment {m_min:.2f} N·m, tried at 0 % feed: "
+            f"11 kg, M_r = {m_r:g} N·m: the 40 % feed's minimal moment {m_min:.2f} N·m, tried at 0 % feed: "
             f"{m_min - PAIR_STEP:.2f} N·m {'fails' if not below else 'succeeds'}, "
             f"{m_min + PAIR_STEP:.2f} N·m {'succeeds' if above else 'fails'}"
         ),
@@ -46,18 +48,21 @@ def section(ctx):
     ctx.a["half_turn"] = found
     if ctx.reduced:
         ctx.a["half_turn_pair"] = pair(ctx, found[(11.0, 0.4, True)])
+    s = ctx.screen
+    bound = " and ".join(f"{RIGID_BASE * m * s['g'] * s['e']:.2f}" for m in paper.UNBALANCES)
     L = ["## First half-turn (Table 3)", ""]
     L.append(
         "A constant moment in the drive's sense from the rest state; success when phi + beta reaches −3π/2 within "
         "10 s; a trial stops when omega reverses (or the constant resistance holds the rotor). Bisection to "
         "0.01 N·m; the value given is the smallest moment found to succeed. The rigid-base bound of docs/model.md "
-        "without resistance is 0.7246·m_n·g·e: 7.82 and 14.22 N·m."
+        f"without resistance is {RIGID_BASE}·m_n·g·e: {bound} N·m."
     )
     L.append("")
-    L.append(
-        "| feed | 11 kg paper | 11 kg, M_r = 0 | 11 kg, M_r = 0.2 | diff | 20 kg paper | 20 kg, M_r = 0 | "
-        "20 kg, M_r = 0.3 | diff |"
-    )
+    heads = [
+        f"{m:.0f} kg paper | {m:.0f} kg, M_r = 0 | {m:.0f} kg, M_r = {paper_cases.M_R_INCREASED[m]:g} | diff"
+        for m in paper.UNBALANCES
+    ]
+    L.append("| feed | " + " | ".join(heads) + " |")
     L.append("|---|---|---|---|---|---|---|---|---|")
     for f in paper.FEEDS:
         cells = []
