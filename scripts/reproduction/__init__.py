@@ -1,8 +1,11 @@
 """The paper reproduced through the FMUs (scripts/reproduce.py is its command).
 
-Plan (`plan`), running on Dask with a cache (`cache`), the single cases a worker runs (`cosim`,
-`cases`), one module per report section (`steady`, `transient`, `half_turn`, `figures`,
-`conclusions`, `sensitivity`, `calibration`) and their assembly (`report`). A section is a module
-with `plan(context)`, the cases it needs run, and `section(context)`, its Markdown lines; adding
-one is its module and its line in `report.SECTIONS`.
+`plan` builds the cases as JSON-able specs and holds the context the sections share; `cache`
+runs them on Dask, each at most once, cached by case and FMU hashes; `cases` (on `cosim`) is
+what a worker runs, one function per kind of case (`cases.KINDS`). Each section of the report
+is a module with `plan(context)`, the cases it needs run up front, and `section(context)`, its
+Markdown lines: `steady`, `transient`, `half_turn`, `figures`, `conclusions` (with
+`transient_verdicts` and `steady_verdicts`), `sensitivity`, `calibration`. `report` lists them
+in order and writes the header. Adding a section is its module and its line in
+`report.NAMES` (and, for a new kind of case, its function in `cases.KINDS`).
 """

@@ -2,12 +2,15 @@
 up front) and `section(context)` (its Markdown lines, in which it may run more cases and leave
 what it found in `context.a` for the sections after it); and the header, written last."""
 
+import importlib
 import math
 
 import paper_cases
-from reproduction import calibration, conclusions, cosim, figures, half_turn, sensitivity, steady, transient
+from reproduction import cosim
 
-SECTIONS = [steady, transient, half_turn, figures, conclusions, sensitivity, calibration]
+# The sections in the report's order, by module name in this package.
+NAMES = ("steady", "transient", "half_turn", "figures", "conclusions", "sensitivity", "calibration")
+SECTIONS = [importlib.import_module(f"reproduction.{name}") for name in NAMES]
 
 
 def plan(ctx):
