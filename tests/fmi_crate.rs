@@ -1,5 +1,9 @@
 //! The FMU through an independent importer, the `fmi` crate: a Kloss-driven run-up gives the
-//! outputs of the model core run directly, within the integrator's tolerance.
+//! outputs of the model core run directly, bit for bit. The export layer keeps time as
+//! `anchor + n·h` and steps its model to exactly that time (crates/fmi2-export/README.md,
+//! "Time"), so the core here takes the same steps, `(n + 1)·h − n·h` (which differ from `h` in
+//! the last bits); then both run the same operations on the same numbers, and any difference
+//! is the adapter's (a parameter, an input or a step handled otherwise).
 
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
@@ -16,7 +20,7 @@ fn kloss(omega: f64) -> f64 {
 }
 
 #[test]
-fn a_kloss_run_up_matches_the_model_core() {
+fn a_kloss_run_up_gives_the_model_cores_outputs_bit_for_bit() {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("target/fmu/SuspendedScreen.fmu");
     assert!(path.exists(), "{} is missing: run scripts/build-fmus first", path.display());
     let import: Fmi2Import = fmi::import::from_path(&path).unwrap();
@@ -30,20 +34,23 @@ fn a_kloss_run_up_matches_the_model_core() {
 
     let mut core = Simulator::new(Params::throw_3_2(), Settings::default()).unwrap();
     let mut values = [0.0; 4];
-    for n in 0..STEPS {
-        // Each loop is closed on its own speed.
+    for n in 0..=STEPS {
         fmu.get_real(&outputs, &mut values).unwrap();
+        let o = core.outputs();
+        for (name, got, want) in
+            [("omega", values[0], o.omega), ("x", values[1], o.x), ("y", values[2], o.y), ("alpha", values[3], o.alpha)]
+        {
+            assert_eq!(got.to_bits(), want.to_bits(), "after {n} steps, {name}: FMU {got:e} vs core {want:e}");
+        }
+        if n == STEPS {
+            break;
+        }
+        // Each loop is closed on its own speed.
         fmu.set_real(&[m], &[kloss(values[0])]).unwrap();
         fmu.do_step(n as f64 * H, H, true).unwrap();
-        core.step(H, &Inputs { m: kloss(core.outputs().omega), ..Inputs::default() }).unwrap();
+        let step = (n + 1) as f64 * H - n as f64 * H;
+        core.step(step, &Inputs { m: kloss(o.omega), ..Inputs::default() }).unwrap();
     }
-    fmu.get_real(&outputs, &mut values).unwrap();
     let o = core.outputs();
-    let tolerance = Settings::default().tolerance;
-    for (got, want, scale) in
-        [(values[0], o.omega, 10.0), (values[1], o.x, 1e-3), (values[2], o.y, 1e-3), (values[3], o.alpha, 1.0)]
-    {
-        assert!((got - want).abs() <= tolerance * scale, "FMU {got} vs core {want}");
-    }
     assert!(o.omega < -10.0, "the drive has run the vibrator up: omega = {}", o.omega);
 }
