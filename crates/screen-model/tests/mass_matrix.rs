@@ -7,6 +7,7 @@ mod common;
 use common::Uniform;
 use nalgebra::{Matrix2x4, Matrix4, SymmetricEigen, Vector4};
 use screen_model::body::{interaction_force, mass_matrix};
+use screen_model::laws::sgn;
 use screen_model::modes::NG;
 use screen_model::rhs::{evaluate, Law};
 use screen_model::state::*;
@@ -45,19 +46,9 @@ fn mass_matrix_is_symmetric_positive_definite_for_any_angle() {
     }
 }
 
-/// `sgn` with `sgn(0) = 0`, as the paper defines it.
-fn sgn(v: f64) -> f64 {
-    if v > 0.0 {
-        1.0
-    } else if v < 0.0 {
-        -1.0
-    } else {
-        0.0
-    }
-}
-
 /// Forces on the body of the literal laws, written out from docs/model.md (eq. 6–17) independently
-/// of the model's code: rope components `S_ix`, `S_iy`, bearing `M_o`, feed `F0_j`, `T0_j`.
+/// of the model's code (but for the paper's `sgn`, `sgn(0) = 0`): rope components `S_ix`, `S_iy`,
+/// bearing `M_o`, feed `F0_j`, `T0_j`.
 struct PaperForces {
     s_x: [f64; 2],
     s_y: [f64; 2],
