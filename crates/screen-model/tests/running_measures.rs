@@ -1,10 +1,11 @@
 //! The running measures do not depend on the communication step: read after steps of 1, 5 and
-//! 10 ms they agree with each other and with the batch measures of docs/model.md ("Measurements") taken from the same run sampled every 0.5 ms.
+//! 10 ms they agree with each other and with the batch measures of docs/model.md
+//! ("Measurements") taken from the same run sampled every 0.5 ms.
 
 mod common;
 
 use common::kloss;
-use screen_model::measure::running::Measured;
+use screen_model::measure::running::{Measured, SAMPLE};
 use screen_model::measure::{amplitude_per_revolution, Sample};
 use screen_model::state::*;
 use screen_model::{Params, Settings, Simulator};
@@ -12,7 +13,8 @@ use screen_model::{Params, Settings, Simulator};
 /// Kloss start-up from rest to `T_END`; the second maxima count from `T_SINCE`.
 const T_END: f64 = 10.0;
 const T_SINCE: f64 = 5.0;
-const TOLERANCE: f64 = 5e-3;
+/// The batch measures' sampling interval, s.
+const BATCH_SAMPLE: f64 = 5e-4;
 
 fn simulator() -> Simulator {
     Simulator::new(Params::throw_3_2(), Settings { t_since: T_SINCE, ..Settings::default() }).unwrap()
@@ -33,7 +35,7 @@ fn feed(y: &State) -> f64 {
 
 /// The batch measures of the same run sampled every 0.5 ms.
 fn sampled() -> Measured {
-    let dt = 5e-4;
+    let dt = BATCH_SAMPLE;
     let mut sim = simulator();
     let rest = *sim.state();
     let mut states = vec![(0.0, rest)];
@@ -66,25 +68,31 @@ fn sampled() -> Measured {
     }
 }
 
-fn figures(m: &Measured) -> [(&'static str, f64); 10] {
-    [
-        ("A_x", m.a_x),
-        ("A_y", m.a_y),
-        ("omega", m.omega),
-        ("v_transport", m.v_transport),
-        ("x_max", m.max[0]),
-        ("y_max", m.max[1]),
-        ("alpha_max", m.max[2]),
-        ("x_max_since", m.max_since[0]),
-        ("y_max_since", m.max_since[1]),
-        ("alpha_max_since", m.max_since[2]),
-    ]
+/// The measures by name: the steady ones, then the maxima since the start and since `T_SINCE`.
+fn figures(m: &Measured) -> Vec<(String, f64)> {
+    let steady = [("A_x", m.a_x), ("A_y", m.a_y), ("omega", m.omega), ("v_transport", m.v_transport)];
+    let maxima = |suffix: &str, values: [f64; 3]| {
+        let names = ["x", "y", "alpha"].map(|q| format!("{q}_{suffix}"));
+        names.into_iter().zip(values).collect::<Vec<_>>()
+    };
+    let steady = steady.into_iter().map(|(name, v)| (name.to_string(), v));
+    steady.chain(maxima("max", m.max)).chain(maxima("max_since", m.max_since)).collect()
 }
 
+/// Both sample the same motion, the running measures every `SAMPLE` (0.25 ms) on the dense
+/// output, the batch every 0.5 ms at the communication points: a peak of an oscillation at
+/// `omega` falls at most half an interval `dt` from a sample, so a sampled extremum and the
+/// amplitude (half the peak-to-peak) are low by at most `(omega·dt)²/8` of the amplitude.
+/// The two grids together allow `((omega·0.5 ms)² + (omega·0.25 ms)²)/8` = 4.2e-4 at the
+/// steady 104 rad/s, relative; the means (speed, transport) and the start-up maxima (the slow
+/// suspension modes) lie well inside it (measured: 2.2e-4 for `A_y`, 6e-5 and less for the
+/// others; `cargo test --release -p screen-model --test running_measures -- --nocapture`).
 #[test]
 fn measures_read_at_any_step_agree_with_a_finely_sampled_run() {
     let reference = sampled();
     assert!(reference.a_x > 1e-3 && reference.max[1] > reference.max_since[1], "{reference:?}");
+    let omega = reference.omega.abs();
+    let tolerance = ((omega * BATCH_SAMPLE).powi(2) + (omega * SAMPLE).powi(2)) / 8.0;
     for h in [1e-3, 5e-3, 1e-2] {
         let read = read_at_step(h);
         for ((name, value), (_, expected)) in figures(&read).into_iter().zip(figures(&reference)) {
@@ -93,7 +101,7 @@ fn measures_read_at_any_step_agree_with_a_finely_sampled_run() {
                 "h = {h}: {name} = {value:.6e} against {expected:.6e} ({:+.3} %)",
                 100.0 * (value / expected - 1.0)
             );
-            assert!(error < TOLERANCE, "h = {h}: {name} = {value} against {expected}");
+            assert!(error < tolerance, "h = {h}: {name} = {value} against {expected} (allowed {tolerance:.1e})");
         }
     }
 }
