@@ -252,17 +252,27 @@ fn static_operating_slip(machine: &Machine, mains: &Mains, m_n: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
-fn run_up(program: Program, t_end: f64, load_moment: f64) -> (RunUp, f64) {
-    let machine = Machine::default();
-    let omega_s = steady::omega_s(&machine, &Mains::default());
-    let mut r = RunUp::new(motor(Mains::default(), program), machine.j_r);
-    let fan = move |omega: f64| -load_moment * omega * omega.abs() / (omega_s * omega_s);
+/// A fan-like load `M_L·(omega/omega_s)²` against the motion, N·m.
+fn fan(load_moment: f64) -> impl Fn(f64) -> f64 {
+    let omega_s = steady::omega_s(&Machine::default(), &Mains::default());
+    move |omega: f64| -load_moment * omega * omega.abs() / (omega_s * omega_s)
+}
+
+/// Advances `r` from `from` to `to` in steps `H` under the load; the peak current on the way.
+fn advance(r: &mut RunUp, from: f64, to: f64, load: &impl Fn(f64) -> f64) -> f64 {
     let mut peak_current: f64 = 0.0;
-    for k in 0..(t_end / H).round() as usize {
+    let first = (from / H).round() as usize;
+    for k in first..(to / H).round() as usize {
         let t = k as f64 * H;
-        r.advance(t, H, fan);
+        r.advance(t, H, load);
         peak_current = peak_current.max(r.outputs(t + H).i_s);
     }
+    peak_current
+}
+
+fn run_up(program: Program, t_end: f64, load_moment: f64) -> (RunUp, f64) {
+    let mut r = RunUp::new(motor(Mains::default(), program), Machine::default().j_r);
+    let peak_current = advance(&mut r, 0.0, t_end, &fan(load_moment));
     (r, peak_current)
 }
 
@@ -287,13 +297,33 @@ fn a_frequency_ramp_limits_the_current_and_reaches_the_same_speed() {
     assert!((soft.omega() / dol.omega() - 1.0).abs() < 1e-3);
 }
 
+/// Switched off at 0.3 s, the open stator carries no current and the rotor coasts under the
+/// fan load alone: `J·omegȧ = −M_L·omega·|omega|/omega_s²`, so `1/omega` falls linearly,
+/// `1/omega(t) = 1/omega(t_1) − M_L/(J·omega_s²)·(t − t_1)` (the speed is negative). From 0.5 s
+/// to 1.3 s the rotor must follow it to rounding: RK4's error on this equation, whose rate
+/// `M_L·|omega|/(J·omega_s²)` ≤ 0.3 1/s times the sub-step is below 1e-3, is of order
+/// (1e-3)⁵ per sub-step, and what remains is 4 units in the last place per sub-step
+/// (measured: 6e-15). One second of DC injection instead holds the rotor at standstill.
 #[test]
-fn dc_braking_stops_faster_than_coasting() {
+fn a_switched_off_rotor_coasts_on_the_fan_law_and_dc_braking_stops_it() {
+    let light = 0.5; // N·m of fan load: the rotor alone coasts for a long time.
+    let (mut coasting, _) = run_up(Program::direct_on_line(0.0, 0.3), 0.5, light);
+    let omega_1 = coasting.omega();
+    advance(&mut coasting, 0.5, 1.3, &fan(light));
+    let omega_s = steady::omega_s(&Machine::default(), &Mains::default());
+    let rate = light / (Machine::default().j_r * omega_s * omega_s);
+    let expected = 1.0 / (1.0 / omega_1 - rate * 0.8);
+    println!("coasting from {omega_1} rad/s: {} rad/s at 1.3 s, fan law {expected} rad/s", coasting.omega());
+    assert!(omega_1 < -90.0, "run up before the switch-off: {omega_1} rad/s");
+    let sub_steps = 800.0 * (H / coasting.motor().max_sub_step(omega_s)).ceil();
+    let rounding = 4.0 * f64::EPSILON * sub_steps;
+    let error = (coasting.omega() / expected - 1.0).abs();
+    assert!(
+        error <= rounding,
+        "{} rad/s vs {expected} rad/s: {error:e} of it ({rounding:e} allowed)",
+        coasting.omega()
+    );
     let braked = Program { braking: Some(DcBraking::default()), ..Program::direct_on_line(0.0, 0.3) };
-    let light = 0.5; // N·m of fan load: the rotor alone would coast for a long time.
-    let (coasting, _) = run_up(Program::direct_on_line(0.0, 0.3), 1.3, light);
     let (stopped, _) = run_up(braked, 1.3, light);
-    // One second of DC injection holds the rotor at standstill; free, it still turns fast.
     assert!(stopped.omega().abs() < 1e-3, "braked: {} rad/s", stopped.omega());
-    assert!(coasting.omega().abs() > 50.0, "coasting: {} rad/s", coasting.omega());
 }
