@@ -1,20 +1,24 @@
-//! The event-locating integrator on a problem whose events are known exactly: a block on the
-//! ground under Coulomb friction (docs/model.md eq. 17 and its stick mode, the same
-//! `laws::friction` modes, switching functions and transitions the screen uses), through the
-//! same `Hybrid` trait. Two cases:
+//! The event-locating integrator on problems whose events are known exactly: a mass on a line
+//! under the screen's own laws (`laws::friction`, eq. 17 with its stick mode, and
+//! `laws::contact`, the impact law of eq. 12–16 with its stuck mode: the same modes, switching
+//! functions and transitions), through the same `Hybrid` trait.
 //!
-//! - the friction oscillator (block on a spring, level ground): each half swing is a harmonic
+//! - The friction oscillator (block on a spring, level ground): each half swing is a harmonic
 //!   oscillation about `±c`, `c = mu·N/k`, so the slip ends at `t_n = n·pi/omega`, the turning
 //!   points step inward by `2c`, and the block sticks for good at the first turning point
 //!   within `±c`. Sinusoids: the integrator's truncation error shows, and shrinks with its
 //!   tolerance.
-//! - a block thrown up an incline under a force growing at `q`: its slip ends at the root of a
-//!   quadratic, it sticks, and slips down when the force reaches the friction cone. Every phase
-//!   is a polynomial of degree 3 or less, which the 5th-order method and its 4th-order dense
-//!   output reproduce exactly, so the events must be found within the location's bracket.
+//! - A block thrown up an incline under a force growing at `q`: its slip ends at the root of a
+//!   quadratic, it sticks, and slips down when the force reaches the friction cone (an event of
+//!   a force bound, located with the right-hand side). Every phase is a polynomial of degree 3
+//!   or less, which the 5th-order method and its 4th-order dense output reproduce exactly, so
+//!   the events must be found within the location's bracket.
+//! - A ball bouncing on the impact law: parabolas in flight, sinusoids in contact, the held
+//!   instant at the deepest point, and rest.
 
 use screen_model::integrate::{Dopri5, Failure, Hybrid};
-use screen_model::laws::{friction_force, Friction};
+use screen_model::laws::contact::EPS_GAP;
+use screen_model::laws::{friction_force, Contact, Friction};
 use std::cell::RefCell;
 use std::f64::consts::PI;
 
@@ -30,48 +34,48 @@ const EPS_F_OF_WEIGHT: f64 = 1e-7;
 const SCALE: [f64; 2] = [1e-3, 0.1];
 const G: f64 = 9.81;
 
-/// A block of mass `m` on ground inclined by `beta` (x down the slope), on a spring `k` to
-/// `x = 0`, pushed down the slope by `q·t`; friction `mu`. State `[x, v]`, the modes one
-/// friction interface (the ground below, at rest), its two switching functions.
-struct Block {
-    m: f64,
-    k: f64,
-    beta: f64,
-    mu: f64,
-    q: f64,
-    /// Every mode change: instant, mode left, mode entered, state after the change.
-    switches: RefCell<Vec<Switch>>,
+/// A mass on a line, state `[position, velocity]`, under one of the screen's non-smooth laws:
+/// the law's modes, their two switching functions and their transitions.
+trait Law {
+    type Mode: Copy + PartialEq + std::fmt::Debug;
+    /// The acceleration under `mode`, and its switching functions into `g`; a mode that holds
+    /// the velocity (its force the constraint's) has none.
+    fn eval(&self, t: f64, y: &[f64; 2], mode: Self::Mode, g: &mut [f64; 2]) -> f64;
+    /// The switching functions of the state alone; `None` where forces bound the mode.
+    fn of_state(&self, y: &[f64; 2], mode: Self::Mode) -> Option<(f64, f64)>;
+    /// The mode after switching function 0 (`first`) or 1 reached zero.
+    fn next(&self, mode: Self::Mode, first: bool) -> Self::Mode;
+    /// Whether `mode` holds the velocity at zero (and forces bound it).
+    fn holds(&self, mode: Self::Mode) -> bool;
 }
 
+/// A law as a hybrid system for the integrator, with a log of every mode change.
+struct Toy<L: Law> {
+    law: L,
+    switches: RefCell<Vec<Switch<L::Mode>>>,
+}
+
+/// A mode change: instant, mode left, mode entered, state after the change.
 #[derive(Clone, Copy, Debug)]
-struct Switch {
+struct Switch<M> {
     t: f64,
-    from: Friction,
-    to: Friction,
+    from: M,
+    to: M,
     y: [f64; 2],
 }
 
-impl Block {
-    fn normal(&self) -> f64 {
-        self.m * G * self.beta.cos()
+impl<L: Law> Toy<L> {
+    fn new(law: L) -> Self {
+        Toy { law, switches: RefCell::new(Vec::new()) }
     }
 
-    /// Every force along the ground but friction, N.
-    fn applied(&self, t: f64, x: f64) -> f64 {
-        -self.k * x + self.m * G * self.beta.sin() + self.q * t
-    }
-
-    fn eps_f(&self) -> f64 {
-        EPS_F_OF_WEIGHT * self.m * G
-    }
-
-    /// Switches the first violated function's mode; a mode that begins to stick holds the
-    /// slip at exactly zero (as `switching.rs::hold_friction` does).
-    fn switch(&self, t: f64, y: &mut [f64; 2], mode: &mut Friction, g: &[f64; 2]) -> bool {
+    /// Switches the first violated function's mode; a mode that begins to hold the velocity
+    /// holds it at exactly zero (as `switching.rs::hold_friction` and `hold_contact` do).
+    fn switch(&self, t: f64, y: &mut [f64; 2], mode: &mut L::Mode, g: &[f64; 2]) -> bool {
         let Some(first) = g.iter().position(|&v| v <= 0.0) else { return false };
         let from = *mode;
-        *mode = mode.next(first == 0);
-        if *mode == Friction::Stick {
+        *mode = self.law.next(from, first == 0);
+        if self.law.holds(*mode) {
             y[1] = 0.0;
         }
         self.switches.borrow_mut().push(Switch { t, from, to: *mode, y: *y });
@@ -79,31 +83,18 @@ impl Block {
     }
 }
 
-impl Hybrid<2, 2> for Block {
-    type Modes = Friction;
+impl<L: Law> Hybrid<2, 2> for Toy<L> {
+    type Modes = L::Mode;
 
-    fn eval(&self, t: f64, y: &[f64; 2], mode: &Friction, dy: &mut [f64; 2], g: &mut [f64; 2]) {
-        let applied = self.applied(t, y[0]);
-        match mode.branch() {
-            Some(branch) => {
-                *dy = [y[1], (applied + friction_force(self.mu, self.normal(), branch)) / self.m];
-                let (a, b) = mode.switching_by_motion(y[1], EPS_V).unwrap();
-                *g = [a, b];
-            }
-            None => {
-                // Sticking: the ground's traction is whatever holds the block.
-                *dy = [0.0, 0.0];
-                let (a, b) = Friction::switching_by_force(-applied, self.normal(), self.mu, self.eps_f());
-                *g = [a, b];
-            }
-        }
+    fn eval(&self, t: f64, y: &[f64; 2], mode: &L::Mode, dy: &mut [f64; 2], g: &mut [f64; 2]) {
+        *dy = [y[1], self.law.eval(t, y, *mode, g)];
     }
 
     fn resolve(
         &self,
         t: f64,
         y: &mut [f64; 2],
-        mode: &mut Friction,
+        mode: &mut L::Mode,
         dy: &mut [f64; 2],
         g: &mut [f64; 2],
         known: Option<&[f64; 2]>,
@@ -120,14 +111,14 @@ impl Hybrid<2, 2> for Block {
         Err(Failure::Inconsistent { t })
     }
 
-    fn switching_of_state(&self, _: f64, y: &[f64; 2], mode: &Friction, g: &mut [f64; 2]) {
-        if let Some((a, b)) = mode.switching_by_motion(y[1], EPS_V) {
+    fn switching_of_state(&self, _: f64, y: &[f64; 2], mode: &L::Mode, g: &mut [f64; 2]) {
+        if let Some((a, b)) = self.law.of_state(y, *mode) {
             *g = [a, b];
         }
     }
 
-    fn bounded_by_force(&self, mode: &Friction, mask: &mut [bool; 2]) {
-        *mask = [*mode == Friction::Stick; 2];
+    fn bounded_by_force(&self, mode: &L::Mode, mask: &mut [bool; 2]) {
+        *mask = [self.law.holds(*mode); 2];
     }
 
     fn error_scale(&self) -> &[f64; 2] {
@@ -135,18 +126,92 @@ impl Hybrid<2, 2> for Block {
     }
 }
 
-/// Runs `block` from `y0` (in the mode its slip implies) to `t_end` at `tolerance`, in one
-/// call; the state at the end, the switches and the integrator's accepted steps.
-fn run(block: &Block, y0: [f64; 2], t_end: f64, tolerance: f64, max_step: f64) -> ([f64; 2], Vec<Switch>, u64) {
+/// What a run gives: the state at the end, the mode changes, and the start of every accepted
+/// step.
+struct Run<M> {
+    y: [f64; 2],
+    switches: Vec<Switch<M>>,
+    steps: Vec<f64>,
+}
+
+impl<M> Run<M> {
+    /// Accepted steps that began in `[from, to)`.
+    fn steps_within(&self, from: f64, to: f64) -> usize {
+        self.steps.iter().filter(|&&t| t >= from && t < to).count()
+    }
+}
+
+/// Runs `law` from `y0` in `mode` to `t_end` at `tolerance`, in one call.
+fn run<L: Law>(law: L, y0: [f64; 2], mode: L::Mode, t_end: f64, tolerance: f64, max_step: f64) -> Run<L::Mode> {
+    let toy = Toy::new(law);
     let mut integrator = Dopri5::new(tolerance, max_step);
-    let (mut t, mut y, mut mode) = (0.0, y0, Friction::Stick.from_rates(y0[1], EPS_V));
-    integrator.advance(block, &mut t, &mut y, &mut mode, t_end, &mut |_, _, _, _| {}).unwrap();
+    let (mut t, mut y, mut mode) = (0.0, y0, mode);
+    let mut steps = Vec::new();
+    integrator.advance(&toy, &mut t, &mut y, &mut mode, t_end, &mut |_, start, _, _| steps.push(start)).unwrap();
     assert_eq!(t, t_end);
-    (y, block.switches.take(), integrator.stats.steps)
+    Run { y, switches: toy.switches.take(), steps }
+}
+
+/// A block of mass `m` on ground inclined by `beta` (x down the slope), on a spring `k` to
+/// `x = 0`, pushed down the slope by `q·t`; friction `mu` on the ground (at rest).
+struct Block {
+    m: f64,
+    k: f64,
+    beta: f64,
+    mu: f64,
+    q: f64,
+}
+
+impl Block {
+    fn normal(&self) -> f64 {
+        self.m * G * self.beta.cos()
+    }
+
+    /// Every force along the ground but friction, N.
+    fn applied(&self, t: f64, x: f64) -> f64 {
+        -self.k * x + self.m * G * self.beta.sin() + self.q * t
+    }
+
+    fn eps_f(&self) -> f64 {
+        EPS_F_OF_WEIGHT * self.m * G
+    }
+}
+
+impl Law for Block {
+    type Mode = Friction;
+
+    fn eval(&self, t: f64, y: &[f64; 2], mode: Friction, g: &mut [f64; 2]) -> f64 {
+        let applied = self.applied(t, y[0]);
+        match mode.branch() {
+            Some(branch) => {
+                let (a, b) = mode.switching_by_motion(y[1], EPS_V).unwrap();
+                *g = [a, b];
+                (applied + friction_force(self.mu, self.normal(), branch)) / self.m
+            }
+            None => {
+                // Sticking: the ground's traction is whatever holds the block.
+                let (a, b) = Friction::switching_by_force(-applied, self.normal(), self.mu, self.eps_f());
+                *g = [a, b];
+                0.0
+            }
+        }
+    }
+
+    fn of_state(&self, y: &[f64; 2], mode: Friction) -> Option<(f64, f64)> {
+        mode.switching_by_motion(y[1], EPS_V)
+    }
+
+    fn next(&self, mode: Friction, first: bool) -> Friction {
+        mode.next(first)
+    }
+
+    fn holds(&self, mode: Friction) -> bool {
+        mode == Friction::Stick
+    }
 }
 
 fn oscillator() -> Block {
-    Block { m: 1.0, k: 100.0, beta: 0.0, mu: 0.3, q: 0.0, switches: RefCell::new(Vec::new()) }
+    Block { m: 1.0, k: 100.0, beta: 0.0, mu: 0.3, q: 0.0 }
 }
 
 /// The friction oscillator's turning points `(t_n, x_n)` from `x_0` at rest: `x_(n+1) =
@@ -187,9 +252,8 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
     let t_end = 2.0;
     let mut errors = Vec::new();
     for tolerance in [1e-4, 1e-6, 1e-8] {
-        let block = oscillator();
-        let (y, switches, steps) = run(&block, [points[0].1, 0.0], t_end, tolerance, 0.1);
-        let bound_x = steps as f64 * tolerance * (SCALE[0] + SCALE[1] / omega);
+        let Run { y, switches, steps } = run(oscillator(), [points[0].1, 0.0], Friction::Stick, t_end, tolerance, 0.1);
+        let bound_x = steps.len() as f64 * tolerance * (SCALE[0] + SCALE[1] / omega);
         let bound_v = omega * bound_x;
         // Stick → slip at the start, stick and slip back at three turning points, then stick.
         let (neg, stick, pos) = (Friction::SlipNegative, Friction::Stick, Friction::SlipPositive);
@@ -205,7 +269,7 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
         ];
         let modes: Vec<_> = switches.iter().map(|s| (s.from, s.to)).collect();
         assert_eq!(modes, expected_modes, "tolerance {tolerance}");
-        let sticks: Vec<&Switch> = switches.iter().skip(1).filter(|s| s.to == Friction::Stick).collect();
+        let sticks: Vec<&Switch<Friction>> = switches.iter().skip(1).filter(|s| s.to == Friction::Stick).collect();
         let (mut worst_t, mut worst_x) = (0.0f64, 0.0f64);
         for (n, (stick, &(t_n, x_n))) in sticks.iter().zip(&points[1..]).enumerate() {
             let centre = c * points[n].1.signum();
@@ -257,14 +321,16 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
 /// accepted step of the position's magnitude).
 #[test]
 fn block_on_an_incline_sticks_and_breaks_away_at_its_closed_form_instants() {
-    let block = Block { m: 2.0, k: 0.0, beta: 15f64.to_radians(), mu: 0.4, q: 2.0, switches: RefCell::new(Vec::new()) };
+    let block = Block { m: 2.0, k: 0.0, beta: 15f64.to_radians(), mu: 0.4, q: 2.0 };
     let (m, q, v0, t_end) = (block.m, block.q, -0.5, 2.0);
     let (sb, cb) = block.beta.sin_cos();
     let a1 = G * (sb + block.mu * cb);
     let t_stick = 2.0 * (EPS_V - v0) / (a1 + (a1 * a1 + 2.0 * q / m * (EPS_V - v0)).sqrt());
-    let t_cone = (block.mu * block.normal() - m * G * sb) / q;
-    let t_break = t_cone + block.eps_f() / q;
-    let (y, switches, steps) = run(&block, [0.0, v0], t_end, 1e-6, 0.1);
+    let (normal, eps_f) = (block.normal(), block.eps_f());
+    let t_cone = (block.mu * normal - m * G * sb) / q;
+    let t_break = t_cone + eps_f / q;
+    let Run { y, switches, steps } = run(block, [0.0, v0], Friction::SlipNegative, t_end, 1e-6, 0.1);
+    let steps = steps.len();
     let rounding = 64.0 * steps as f64 * f64::EPSILON * 0.1;
     let modes: Vec<_> = switches.iter().map(|s| (s.from, s.to)).collect();
     assert_eq!(modes, [(Friction::SlipNegative, Friction::Stick), (Friction::Stick, Friction::SlipPositive)]);
@@ -289,4 +355,152 @@ fn block_on_an_incline_sticks_and_breaks_away_at_its_closed_form_instants() {
     println!("end: x {:.15e} m (closed form {x_end:.15e}), v {:.15e} m/s ({v_end:.15e}); {steps} steps", y[0], y[1]);
     assert!((y[0] - x_end).abs() <= rounding, "x at the end {} m vs {x_end} m", y[0]);
     assert!((y[1] - v_end).abs() <= rounding, "v at the end {} m/s vs {v_end} m/s", y[1]);
+}
+
+/// A ball of mass `m` dropped on a contact of stiffness `kc` with restitution `R` (the impact
+/// law of eq. 12–16 and its modes: free, compressing at `kc·d`, stuck, restoring at
+/// `R²·kc·d`), `d = −z` its penetration, gravity down.
+#[derive(Clone, Copy)]
+struct Ball {
+    m: f64,
+    kc: f64,
+    r: f64,
+}
+
+impl Ball {
+    fn eps_f(&self) -> f64 {
+        EPS_F_OF_WEIGHT * self.m * G
+    }
+
+    /// The next crossing of a switching function of `mode` after `(d0, ḋ0)`, its time after
+    /// them: free fall `d̈ = g` to the gap's `d = EPS_GAP`; on a spring `k` (`kc`
+    /// compressing, `R²·kc` restoring), `d = d_e + A·cos(wτ) + B·sin(wτ)`, `d_e = m·g/k`,
+    /// compressing until `ḋ = −EPS_V`, restoring (from rest) until `d = −EPS_GAP` or, if the
+    /// ball cannot leave, `ḋ = EPS_V`.
+    fn crossing(&self, mode: Contact, d0: f64, dd0: f64) -> f64 {
+        let spring = |k: f64| {
+            let w = (k / self.m).sqrt();
+            (w, d0 - self.m * G / k, dd0 / w)
+        };
+        match mode {
+            Contact::Free => (-dd0 + (dd0 * dd0 - 2.0 * G * (d0 - EPS_GAP)).sqrt()) / G,
+            Contact::Compressing => {
+                let (w, a, b) = spring(self.kc);
+                // ḋ = w·hypot(A, B)·cos(wτ + atan2(A, B)).
+                ((-EPS_V / (w * a.hypot(b))).acos() - a.atan2(b)) / w
+            }
+            Contact::Restoring => {
+                assert_eq!(dd0, 0.0, "restoring starts from a held contact");
+                let (w, a, _) = spring(self.r * self.r * self.kc);
+                let open = (-EPS_GAP - (d0 - a)) / a;
+                if open >= -1.0 {
+                    open.acos() / w
+                } else {
+                    (PI + (EPS_V / (w * a)).asin()) / w
+                }
+            }
+            Contact::Stuck => f64::INFINITY,
+        }
+    }
+}
+
+impl Law for Ball {
+    type Mode = Contact;
+
+    fn eval(&self, _: f64, y: &[f64; 2], mode: Contact, g: &mut [f64; 2]) -> f64 {
+        let d = -y[0];
+        match mode.force(d, self.kc, self.r) {
+            Some(force) => {
+                let (a, b) = mode.switching_by_motion(d, -y[1], false, EPS_V).unwrap();
+                *g = [a, b];
+                force / self.m - G
+            }
+            None => {
+                // Stuck: the contact carries the ball's weight.
+                let (a, b) = Contact::switching_by_force(self.m * G, self.kc * d, self.r, self.eps_f());
+                *g = [a, b];
+                0.0
+            }
+        }
+    }
+
+    fn of_state(&self, y: &[f64; 2], mode: Contact) -> Option<(f64, f64)> {
+        mode.switching_by_motion(-y[0], -y[1], false, EPS_V)
+    }
+
+    fn next(&self, mode: Contact, first: bool) -> Contact {
+        mode.next(first, false)
+    }
+
+    fn holds(&self, mode: Contact) -> bool {
+        mode == Contact::Stuck
+    }
+}
+
+/// A 1-kg ball dropped from 5 cm on a contact of 1e4 N/m with `R` = 0.5: it compresses, is
+/// held at its deepest point for an instant (the law's force jumps there from `kc·d` to
+/// `R²·kc·d`, which no longer carries the weight: it restores at once), leaves, falls again,
+/// compresses, and, too slow to leave, comes back to rest at the turn of its restoring swing
+/// and stays. Each phase from the state its event left, against the closed form of that
+/// phase (`Ball::crossing`): a free flight is a parabola, found within the location's bracket;
+/// a contact is a sinusoid at `w` = 100 or 50 rad/s, found within the integrator's error over
+/// the phase's steps, `n·tolerance·(S_x + S_v/w)` in position and `w` times that in velocity
+/// (as for the friction oscillator), over the rate of the crossing function there.
+#[test]
+fn ball_bounces_and_comes_to_rest_at_the_closed_form_instants() {
+    let ball = Ball { m: 1.0, kc: 1e4, r: 0.5 };
+    let tolerance = 1e-6;
+    let bounces = run(ball, [0.05, 0.0], Contact::Free, 0.5, tolerance, 0.01);
+    let (free, compressing, stuck, restoring) =
+        (Contact::Free, Contact::Compressing, Contact::Stuck, Contact::Restoring);
+    let modes: Vec<_> = bounces.switches.iter().map(|s| (s.from, s.to)).collect();
+    let bounce = [(free, compressing), (compressing, stuck), (stuck, restoring)];
+    let expected: Vec<_> =
+        bounce.iter().chain(&[(restoring, free)]).chain(&bounce).chain(&[(restoring, stuck)]).copied().collect();
+    assert_eq!(modes, expected);
+    // Each phase from the state its event left; the held instant switches at once.
+    let mut start = (0.0, [0.05, 0.0], free);
+    for s in &bounces.switches {
+        let (t0, y0, mode) = start;
+        if mode == stuck {
+            assert_eq!(s.t, t0, "held for an instant: R²·kc·d exceeds the weight");
+            assert!(ball.r * ball.r * ball.kc * -y0[0] > ball.m * G);
+        } else {
+            let tau = ball.crossing(mode, -y0[0], -y0[1]);
+            let w = match mode {
+                Contact::Free => 0.0,
+                Contact::Compressing => (ball.kc / ball.m).sqrt(),
+                _ => ball.r * (ball.kc / ball.m).sqrt(),
+            };
+            let n = bounces.steps_within(t0, s.t) as f64;
+            // Free flight is exact; on a spring the integrator's bound in position, and `w`
+            // times it in velocity, over the rate of the crossing function: the velocity where
+            // a gap closes or opens, the acceleration `g − w²·d` where the velocity turns.
+            let position = if mode == free { 0.0 } else { n * tolerance * (SCALE[0] + SCALE[1] / w) };
+            let (error, rate) = match (mode, s.to) {
+                (Contact::Free, _) | (Contact::Restoring, Contact::Free) => (position, s.y[1].abs()),
+                _ => (w * position, (G + w * w * s.y[0]).abs()),
+            };
+            let bound = error / rate + EVENT_WIDTH + 64.0 * f64::EPSILON * s.t;
+            println!(
+                "{mode:?} from {t0:.9} s: ends at {:.12} s, closed form {:.12} s (off {:+.2e}, bound {bound:.1e}), {n} steps",
+                s.t,
+                t0 + tau,
+                s.t - t0 - tau
+            );
+            assert!(
+                (s.t - t0 - tau).abs() <= bound,
+                "{mode:?} from {t0} s: ends at {} s, closed form {} s",
+                s.t,
+                t0 + tau
+            );
+        }
+        start = (s.t, s.y, s.to);
+    }
+    // At rest for good on the contact: the held position to the end, within the restoring
+    // branch's bounds (R²·kc·d below the weight, kc·d above it).
+    let last = bounces.switches[bounces.switches.len() - 1];
+    assert_eq!(bounces.y, last.y);
+    let d = -last.y[0];
+    assert!(ball.r * ball.r * ball.kc * d < ball.m * G && ball.kc * d > ball.m * G, "rests at d = {d} m");
 }
