@@ -235,7 +235,8 @@ fn turning_points(b: &Block, x0: f64) -> Vec<(f64, f64)> {
 /// accepted step's local error is at most `tolerance·(1 mm, 0.1 m/s)`. The flow between
 /// events is a rotation in `(x, v/omega)` and translates the centre, so local errors are
 /// carried without growth; in either component they add up to at most
-/// `steps·tolerance·(S_x + S_v/omega)` in position and `omega` times that in velocity. A slip
+/// `n·tolerance·(S_x + S_v/omega)` in position and `omega` times that in velocity, `n` the
+/// steps taken before the event. A slip
 /// velocity off by `dv` ends the slip `dv/|a|` off, `|a| = omega²·|x_n − c_n|` the deceleration
 /// there; the hysteresis moves the crossing by `EPS_V/|a|` and the location adds its bracket.
 /// The errors must also fall with the tolerance: a 5th-order method with its local error held
@@ -252,9 +253,8 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
     let t_end = 2.0;
     let mut errors = Vec::new();
     for tolerance in [1e-4, 1e-6, 1e-8] {
-        let Run { y, switches, steps } = run(oscillator(), [points[0].1, 0.0], Friction::Stick, t_end, tolerance, 0.1);
-        let bound_x = steps.len() as f64 * tolerance * (SCALE[0] + SCALE[1] / omega);
-        let bound_v = omega * bound_x;
+        let swings = run(oscillator(), [points[0].1, 0.0], Friction::Stick, t_end, tolerance, 0.1);
+        let switches = &swings.switches;
         // Stick → slip at the start, stick and slip back at three turning points, then stick.
         let (neg, stick, pos) = (Friction::SlipNegative, Friction::Stick, Friction::SlipPositive);
         let expected_modes = [
@@ -272,6 +272,9 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
         let sticks: Vec<&Switch<Friction>> = switches.iter().skip(1).filter(|s| s.to == Friction::Stick).collect();
         let (mut worst_t, mut worst_x) = (0.0f64, 0.0f64);
         for (n, (stick, &(t_n, x_n))) in sticks.iter().zip(&points[1..]).enumerate() {
+            // The local errors of the steps up to the event.
+            let bound_x = swings.steps_within(0.0, stick.t) as f64 * tolerance * (SCALE[0] + SCALE[1] / omega);
+            let bound_v = omega * bound_x;
             let centre = c * points[n].1.signum();
             let deceleration = omega * omega * (points[n].1 - centre).abs();
             let window = (bound_v + EPS_V) / deceleration + EVENT_WIDTH;
@@ -294,7 +297,7 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
             worst_x = worst_x.max((stick.y[0] - x_n).abs());
         }
         // Stuck for good: the state of the last stick, unchanged to the end.
-        assert_eq!(y, sticks[sticks.len() - 1].y, "tolerance {tolerance}: the stuck block moved");
+        assert_eq!(swings.y, sticks[sticks.len() - 1].y, "tolerance {tolerance}: the stuck block moved");
         errors.push((worst_t, worst_x));
     }
     for pair in errors.windows(2) {
