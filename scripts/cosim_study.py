@@ -38,7 +38,7 @@ COLUMNS = [("omega", "{:.3f}"), ("A_x", "{:.5f}"), ("A_y", "{:.5f}"), ("x_start_
 
 def monolithic_output(motor, *options):
     """What examples/monolithic.rs (built by cargo) writes with `options`."""
-    command = ["cargo", "run", "--release", "--quiet", "-p", "induction-motor-fmu", "--example", "monolithic", "--",
+    command = ["cargo", "run", "--release", "--quiet", "-p", "screen-studies", "--example", "monolithic", "--",
                "--drive", motor, *options]
     return subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
 

@@ -14,7 +14,7 @@ broken the Jacobi way:
 
 The error of the hold is of first order in h, that of the extrapolation of second order;
 scripts/cosim_study.py shows both against the monolithic run
-(crates/induction-motor-fmu/examples/monolithic.rs). A drive is either an FMU with input `omega`
+(crates/screen-studies/examples/monolithic.rs). A drive is either an FMU with input `omega`
 and output `M` (connected name to name) or a Python function of (t, omega).
 """
 

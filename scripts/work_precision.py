@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def main():
-    command = ["cargo", "run", "--release", "-q", "-p", "screen-model", "--bin", "screen-run", "--", "work-precision"]
+    command = ["cargo", "run", "--release", "-p", "screen-studies", "--bin", "screen-run", "--", "work-precision"]
     out = subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     print(out)

@@ -16,7 +16,6 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod body;
-pub mod coupled;
 pub mod energy;
 pub mod feed;
 pub mod integrate;
@@ -29,13 +28,12 @@ mod params;
 pub mod rest;
 pub mod rhs;
 pub mod ropes;
-pub mod scenarios;
 mod settings;
 mod simulator;
 mod snapshot;
 pub mod state;
 pub mod switching;
-mod system;
+pub mod system;
 
 pub use integrate::Stats;
 pub use model::Model;

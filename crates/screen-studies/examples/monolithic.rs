@@ -11,9 +11,9 @@
 //! ```
 
 use drives::{Kloss, Program};
-use screen_model::coupled::CoupledRun;
 use screen_model::measure::running::Measured;
 use screen_model::{Outputs, Params, Settings, Simulator};
+use screen_studies::coupled::CoupledRun;
 use std::error::Error;
 use std::io::{BufWriter, Write};
 use InductionMotor::Params as MotorParams;

@@ -4,18 +4,15 @@
 use drives::dq::InductionMotor;
 use drives::Phase;
 
-use crate::integrate::{Dopri5, Failure, Hybrid};
-use crate::measure::running::{Measured, Measures};
-use crate::model::Model;
-use crate::modes::{Modes, NG};
-use crate::outputs::Outputs;
-use crate::rest::rest_state;
-use crate::rhs::{evaluate, Law, Motion};
-use crate::simulator::{ModelError, StepError};
-use crate::state::*;
-use crate::switching::resolve;
-use crate::system::error_scale;
-use crate::{Params, Settings};
+use screen_model::integrate::{Dopri5, Failure, Hybrid};
+use screen_model::measure::running::{Measured, Measures};
+use screen_model::modes::{Modes, NG};
+use screen_model::rest::rest_state;
+use screen_model::rhs::{evaluate, Law, Motion};
+use screen_model::state::*;
+use screen_model::switching::resolve;
+use screen_model::system::error_scale;
+use screen_model::{Model, ModelError, Outputs, Params, Settings, StepError};
 
 /// The screen's vector followed by the motor's four flux linkages.
 pub const NC: usize = N + 4;

@@ -1,10 +1,11 @@
 //! The scenarios of docs/model.md run natively, with the drive inside the integrator: steady
 //! state, start-up through resonance and coasting, and the first half-turn.
 
-use crate::measure::running::WINDOW_TIME;
-use crate::measure::throw_coefficient;
-use crate::simulator::{ModelError, Simulator, StepError};
-use crate::{Params, Settings};
+use screen_model::measure::running::WINDOW_TIME;
+use screen_model::measure::throw_coefficient;
+use screen_model::{Inputs, ModelError, Outputs, Params, Settings, Simulator, StepError};
+
+use crate::coupled::CoupledRun;
 
 /// A drive's moment at the vibrator speed `omega` while its supply is on, N·m.
 pub type Drive<'a> = &'a dyn Fn(f64) -> f64;
@@ -103,7 +104,7 @@ const TRANSIENT_SAMPLE: f64 = 5e-4;
 pub trait Drivetrain {
     /// Advances by `h`; the drive's supply is on while `on`.
     fn advance(&mut self, h: f64, on: bool) -> Result<(), StepError>;
-    fn outputs(&self) -> crate::Outputs;
+    fn outputs(&self) -> Outputs;
 }
 
 /// The simulator with a static drive characteristic inside its integrator.
@@ -121,18 +122,18 @@ impl Drivetrain for WithCharacteristic<'_> {
             self.sim.step(h, &Default::default())
         }
     }
-    fn outputs(&self) -> crate::Outputs {
+    fn outputs(&self) -> Outputs {
         self.sim.outputs()
     }
 }
 
-impl Drivetrain for crate::coupled::CoupledRun {
+impl Drivetrain for CoupledRun {
     /// The motor's own supply program switches it; `on` is the program's business here.
     fn advance(&mut self, h: f64, _on: bool) -> Result<(), StepError> {
-        crate::coupled::CoupledRun::advance(self, h)
+        CoupledRun::advance(self, h)
     }
-    fn outputs(&self) -> crate::Outputs {
-        crate::coupled::CoupledRun::outputs(self).0
+    fn outputs(&self) -> Outputs {
+        CoupledRun::outputs(self).0
     }
 }
 
@@ -152,7 +153,7 @@ pub fn transient(
 /// Start-up, switch-off at `t_off` and coasting of any drivetrain from its rest state.
 pub fn transient_of(run: &mut dyn Drivetrain, t_off: f64, t_max: f64) -> Result<Transient, ScenarioError> {
     let rest = run.outputs();
-    let deviation = |o: &crate::Outputs| [(o.x - rest.x).abs(), (o.y - rest.y).abs(), (o.alpha - rest.alpha).abs()];
+    let deviation = |o: &Outputs| [(o.x - rest.x).abs(), (o.y - rest.y).abs(), (o.alpha - rest.alpha).abs()];
     let mut start_up = [0.0f64; 3];
     let steps = (t_off / TRANSIENT_SAMPLE).round() as usize;
     for _ in 0..steps {
@@ -190,7 +191,7 @@ pub fn half_turn_succeeds(
     let top = -std::f64::consts::FRAC_PI_2 - params.beta + sense * std::f64::consts::PI;
     let step = 1e-3;
     while sim.time() < t_max {
-        sim.step(step, &crate::Inputs::held(sense * m))?;
+        sim.step(step, &Inputs::held(sense * m))?;
         let o = sim.outputs();
         if (o.phi - top) * sense >= 0.0 {
             return Ok(true);

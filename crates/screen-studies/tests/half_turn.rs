@@ -1,8 +1,8 @@
 //! The first half-turn: the smallest constant moment that lifts the hanging unbalance over
 //! the top from rest.
 
-use screen_model::scenarios::minimal_half_turn_moment;
 use screen_model::{Params, Settings};
+use screen_studies::scenarios::minimal_half_turn_moment;
 
 /// On a rigid base without resistance, the moment must exceed `0.7246·m_n·g·e` (the tangency
 /// `theta·sin(theta) = 1 − cos(theta)`); the suspended body moves a little, so the minimum lies

@@ -3,8 +3,8 @@
 
 use drives::Kloss;
 use nalgebra::{Complex, Matrix3, Vector3};
-use screen_model::scenarios::steady;
 use screen_model::{ropes, Model, Params, Settings};
+use screen_studies::scenarios::steady;
 
 /// `K = −∂Q/∂q` of the rope forces at the frame origin (the gravity of the body is uniform
 /// and adds no stiffness).

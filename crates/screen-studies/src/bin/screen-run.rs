@@ -14,9 +14,9 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use drives::{InductionMotor, Kloss, Machine, Mains, Program};
-use screen_model::coupled::CoupledRun;
-use screen_model::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
 use screen_model::{state, Method, Params, Settings, Simulator};
+use screen_studies::coupled::CoupledRun;
+use screen_studies::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
 
 /// The paper's steady results: unbalance, feed ratio, A_x, A_y, transport velocity.
 const PAPER: [(f64, f64, f64, f64, Option<f64>); 10] = [
