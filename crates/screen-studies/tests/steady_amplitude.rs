@@ -4,6 +4,7 @@
 use drives::Kloss;
 use nalgebra::{Complex, Matrix3, Vector3};
 use screen_model::{ropes, Model, Params, Settings};
+use screen_studies::paper;
 use screen_studies::scenarios::steady;
 
 /// `K = −∂Q/∂q` of the rope forces at the frame origin (the gravity of the body is uniform
@@ -37,24 +38,27 @@ fn linear_response(p: &Params, omega: f64) -> (f64, f64) {
     (x[0].norm(), x[1].norm())
 }
 
-/// A_x, A_y within 3 % of the linear forced response at the measured speed and of the paper.
+/// A_x, A_y within 3 % of the linear forced response at the measured speed and of the paper
+/// (its cases without feed, `data/paper.csv`).
 #[test]
 fn amplitudes_match_the_linear_response_and_the_paper() {
     let kloss = Kloss::default();
     let drive = |omega: f64| kloss.moment(omega);
-    for (mut p, paper) in [(Params::throw_3_2(), (0.0027, 0.0028)), (Params::throw_5_4(), (0.0048, 0.0049))] {
-        p.feed_ratio = 0.001;
+    let without_feed: Vec<paper::Case> = paper::cases().into_iter().filter(|c| c.feed == 0.001).collect();
+    assert_eq!(without_feed.len(), 2, "both machines without feed");
+    for case in without_feed {
+        let p = case.params();
         let s = steady(p, Settings::default(), &drive, 12.0).unwrap();
         let (lin_x, lin_y) = linear_response(&p, s.omega);
         let rel = |a: f64, b: f64| (a - b).abs() / b;
         println!(
             "m_n {}: A_x {:.6} lin {:.6} paper {}; A_y {:.6} lin {:.6} paper {}",
-            p.m_n, s.a_x, lin_x, paper.0, s.a_y, lin_y, paper.1
+            p.m_n, s.a_x, lin_x, case.a_x, s.a_y, lin_y, case.a_y
         );
         assert!(rel(s.a_x, lin_x) < 0.03, "m_n {}: A_x {} vs linear {}", p.m_n, s.a_x, lin_x);
         assert!(rel(s.a_y, lin_y) < 0.03, "m_n {}: A_y {} vs linear {}", p.m_n, s.a_y, lin_y);
-        assert!(rel(s.a_x, paper.0) < 0.03, "m_n {}: A_x {} vs paper {}", p.m_n, s.a_x, paper.0);
-        assert!(rel(s.a_y, paper.1) < 0.03, "m_n {}: A_y {} vs paper {}", p.m_n, s.a_y, paper.1);
+        assert!(rel(s.a_x, case.a_x) < 0.03, "m_n {}: A_x {} vs paper {}", p.m_n, s.a_x, case.a_x);
+        assert!(rel(s.a_y, case.a_y) < 0.03, "m_n {}: A_y {} vs paper {}", p.m_n, s.a_y, case.a_y);
         // Far above resonance the amplitude tends to m_n·e/(m_o + m_n).
         let limit = p.m_n * p.e / (p.m_o + p.m_n);
         assert!(rel(lin_y, limit) < 0.1, "linear {lin_y} vs limit {limit}");

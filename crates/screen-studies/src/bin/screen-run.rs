@@ -1,93 +1,152 @@
-//! Runs the scenarios of docs/model.md natively, with the Kloss drive inside the integrator, and
-//! prints what docs/model.md measures.
-//!
-//! ```text
-//! screen-run steady    [--unbalance 11|20] [--feed F] [method]
-//! screen-run paper     [method]           the ten steady cases beside the paper's numbers
-//! screen-run transient [--unbalance 11|20] [--feed F] [--t-off S] [--drive dq] [method]
-//! screen-run half-turn [--unbalance 11|20] [--feed F] [--resistance]
-//! screen-run work-precision [--unbalance 11|20]   error against a converged run, and cost
-//! method: [--method events|rk4] [--tolerance T] [--max-step S] [--step S]
-//! ```
+//! Runs the scenarios of docs/model.md natively, with the drive inside the integrator, and
+//! prints what docs/model.md measures (`screen-run --help` lists the commands and options).
 
 use std::process::ExitCode;
 use std::time::Instant;
 
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use drives::{InductionMotor, Kloss, Machine, Mains, Program};
 use screen_model::{state, Method, Params, Settings, Simulator};
 use screen_studies::coupled::CoupledRun;
+use screen_studies::paper;
 use screen_studies::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
 
-/// The paper's steady results: unbalance, feed ratio, A_x, A_y, transport velocity.
-const PAPER: [(f64, f64, f64, f64, Option<f64>); 10] = [
-    (11.0, 0.001, 0.0027, 0.0028, None),
-    (11.0, 0.1, 0.0027, 0.0027, Some(0.025)),
-    (11.0, 0.2, 0.0026, 0.0026, Some(0.28)),
-    (11.0, 0.3, 0.0025, 0.0027, Some(0.30)),
-    (11.0, 0.4, 0.0025, 0.0025, Some(0.31)),
-    (20.0, 0.001, 0.0048, 0.0049, None),
-    (20.0, 0.1, 0.0048, 0.0049, Some(0.42)),
-    (20.0, 0.2, 0.0047, 0.0047, Some(0.45)),
-    (20.0, 0.3, 0.0046, 0.0047, Some(0.31)),
-    (20.0, 0.4, 0.0046, 0.0045, Some(0.22)),
-];
-
-struct Options {
-    params: Params,
-    settings: Settings,
-    t_off: f64,
-    resistance: bool,
+/// The scenarios of docs/model.md, run natively with the drive inside the integrator.
+#[derive(Parser)]
+#[command(name = "screen-run")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
 }
 
-fn value(args: &[String], name: &str) -> Result<Option<f64>, String> {
-    match args.iter().position(|a| a == name) {
-        None => Ok(None),
-        Some(i) => {
-            let v = args.get(i + 1).ok_or(format!("{name} needs a value"))?;
-            v.parse().map(Some).map_err(|_| format!("{name}: not a number: {v}"))
+#[derive(Subcommand)]
+enum Command {
+    /// Steady operation: 12 s of Kloss start-up from rest, measured over the last 2 s.
+    Steady {
+        #[command(flatten)]
+        machine: MachineArgs,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// The paper's ten steady cases (data/paper.csv) beside its numbers.
+    Paper {
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// Start-up from rest, switch-off and coasting to the first reversal of the vibrator.
+    Transient {
+        #[command(flatten)]
+        machine: MachineArgs,
+        /// Switch-off time of the supply, s.
+        #[arg(long, default_value_t = 15.0, value_name = "S")]
+        t_off: f64,
+        /// The drive: the Kloss characteristic, or the dq induction motor integrated with the screen.
+        #[arg(long, value_enum, default_value_t = Drive::Kloss)]
+        drive: Drive,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// The minimal constant moment that lifts the hanging unbalance over the top from rest.
+    HalfTurn {
+        #[command(flatten)]
+        machine: MachineArgs,
+        /// With the paper's increased bearing resistance M_r (Table 3).
+        #[arg(long)]
+        resistance: bool,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// Error against a converged run and cost per integrator setting, light and heavy feed, as CSV.
+    WorkPrecision {
+        #[command(flatten)]
+        unbalance: UnbalanceArg,
+    },
+}
+
+#[derive(Args)]
+struct UnbalanceArg {
+    /// The unbalanced mass m_n, kg: 11 (throw 3.2) or 20 (throw 5.4).
+    #[arg(long, default_value_t = 11.0, value_name = "KG", value_parser = paper_unbalance)]
+    unbalance: f64,
+}
+
+/// One of the paper's two machines: 11 or 20 kg.
+fn paper_unbalance(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(m_n) if m_n == 11.0 || m_n == 20.0 => Ok(m_n),
+        _ => Err(format!("the paper's machines have 11 or 20 kg, not {text}")),
+    }
+}
+
+/// The machine: one of the paper's two, with its feed.
+#[derive(Args)]
+struct MachineArgs {
+    #[command(flatten)]
+    unbalance: UnbalanceArg,
+    /// Feed mass as a fraction of m_o.
+    #[arg(long, default_value_t = Params::default().feed_ratio, value_name = "F")]
+    feed: f64,
+}
+
+impl MachineArgs {
+    fn params(&self) -> Params {
+        Params { feed_ratio: self.feed, ..paper::machine(self.unbalance.unbalance) }
+    }
+}
+
+#[derive(Args)]
+struct IntegratorArgs {
+    /// The integrator: Dormand–Prince with located events, or fixed-step RK4.
+    #[arg(long, value_enum, default_value_t = MethodArg::Events)]
+    method: MethodArg,
+    /// Local error tolerance of the event integrator.
+    #[arg(long, default_value_t = Settings::default().tolerance, value_name = "T")]
+    tolerance: f64,
+    /// Largest step of the event integrator, s.
+    #[arg(long, default_value_t = Settings::default().max_step, value_name = "S")]
+    max_step: f64,
+    /// Step of RK4, s.
+    #[arg(long, default_value_t = Settings::default().rk4_step, value_name = "S")]
+    step: f64,
+}
+
+impl IntegratorArgs {
+    fn settings(&self) -> Settings {
+        let method = match self.method {
+            MethodArg::Events => Method::Events,
+            MethodArg::Rk4 => Method::Rk4,
+        };
+        Settings {
+            method,
+            tolerance: self.tolerance,
+            max_step: self.max_step,
+            rk4_step: self.step,
+            ..Settings::default()
         }
     }
 }
 
-fn options(args: &[String]) -> Result<Options, String> {
-    let mut params = match value(args, "--unbalance")? {
-        Some(m) if m > 15.0 => Params::throw_5_4(),
-        _ => Params::throw_3_2(),
-    };
-    if let Some(f) = value(args, "--feed")? {
-        params.feed_ratio = f;
-    }
-    let mut settings = Settings::default();
-    if let Some(i) = args.iter().position(|a| a == "--method") {
-        settings.method = match args.get(i + 1).map(String::as_str) {
-            Some("rk4") => Method::Rk4,
-            Some("events") => Method::Events,
-            other => return Err(format!("--method: events or rk4, not {other:?}")),
-        };
-    }
-    if let Some(t) = value(args, "--tolerance")? {
-        settings.tolerance = t;
-    }
-    if let Some(h) = value(args, "--max-step")? {
-        settings.max_step = h;
-    }
-    if let Some(h) = value(args, "--step")? {
-        settings.rk4_step = h;
-    }
-    let t_off = value(args, "--t-off")?.unwrap_or(15.0);
-    Ok(Options { params, settings, t_off, resistance: args.iter().any(|a| a == "--resistance") })
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodArg {
+    Events,
+    Rk4,
 }
 
-fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
-    let command = args.first().map(String::as_str).unwrap_or("");
-    let o = options(args)?;
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Drive {
+    Kloss,
+    Dq,
+}
+
+fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
     let kloss = Kloss::default();
     let drive = |omega: f64| kloss.moment(omega);
     let clock = Instant::now();
     match command {
-        "steady" => {
-            let s = steady(o.params, o.settings, &drive, 12.0)?;
-            println!("m_n = {} kg, feed = {}", o.params.m_n, o.params.feed_ratio);
+        Command::Steady { machine, integrator } => {
+            let p = machine.params();
+            let s = steady(p, integrator.settings(), &drive, 12.0)?;
+            println!("m_n = {} kg, feed = {}", p.m_n, p.feed_ratio);
             println!(
                 "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
                 s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
@@ -104,31 +163,39 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             );
             println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
         }
-        "paper" => {
+        Command::Paper { integrator } => {
             println!("| m_n | feed | A_x model | A_x paper | A_y model | A_y paper | omega | k_p | v model | v paper | rhs/s |");
             println!("|---|---|---|---|---|---|---|---|---|---|---|");
-            for (m_n, feed, ax, ay, v) in PAPER {
-                let mut p = if m_n > 15.0 { Params::throw_5_4() } else { Params::throw_3_2() };
-                p.feed_ratio = feed;
-                let s = steady(p, o.settings, &drive, 12.0)?;
-                let paper_v = v.map_or("–".to_string(), |v| format!("{v:.3}"));
+            for case in paper::cases() {
+                let s = steady(case.params(), integrator.settings(), &drive, 12.0)?;
+                let paper_v = case.v.map_or("–".to_string(), |v| format!("{v:.3}"));
                 println!(
-                    "| {m_n} | {feed} | {:.5} | {ax} | {:.5} | {ay} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",
-                    s.a_x, s.a_y, s.omega, s.k_p, s.v_transport, s.rhs_per_second
+                    "| {} | {} | {:.5} | {} | {:.5} | {} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",
+                    case.m_n,
+                    case.feed,
+                    s.a_x,
+                    case.a_x,
+                    s.a_y,
+                    case.a_y,
+                    s.omega,
+                    s.k_p,
+                    s.v_transport,
+                    s.rhs_per_second
                 );
             }
             println!("wall {:.1} s", clock.elapsed().as_secs_f64());
         }
-        "transient" => {
-            let t = if args.iter().any(|a| a == "dq") {
-                let program = Program::direct_on_line(0.0, o.t_off);
+        Command::Transient { machine, t_off, drive: which, integrator } => {
+            let (p, settings) = (machine.params(), integrator.settings());
+            let t = if which == Drive::Dq {
+                let program = Program::direct_on_line(0.0, t_off);
                 let motor = InductionMotor::new(Machine::default(), Mains::default(), program)?;
-                let mut run = CoupledRun::new(o.params, o.settings, motor)?;
-                transient_of(&mut run, o.t_off, o.t_off + 120.0)?
+                let mut run = CoupledRun::new(p, settings, motor)?;
+                transient_of(&mut run, t_off, t_off + 120.0)?
             } else {
-                transient(o.params, o.settings, &drive, o.t_off, o.t_off + 120.0)?
+                transient(p, settings, &drive, t_off, t_off + 120.0)?
             };
-            println!("m_n = {} kg, feed = {}, supply off at {} s", o.params.m_n, o.params.feed_ratio, o.t_off);
+            println!("m_n = {} kg, feed = {}, supply off at {} s", p.m_n, p.feed_ratio, t_off);
             println!(
                 "start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
                 t.start_up[0], t.start_up[1], t.start_up[2]
@@ -140,19 +207,18 @@ fn run(args: &[String]) -> Result<(), Box<dyn std::error::Error>> {
             println!("coasting time: {:.2} s", t.coasting_time);
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
-        "half-turn" => {
-            let mut p = o.params;
-            if o.resistance {
+        Command::HalfTurn { machine, resistance, integrator } => {
+            let mut p = machine.params();
+            if resistance {
                 p.m_r = p.increased_resistance();
             }
-            let m = minimal_half_turn_moment(p, o.settings, -1.0, 0.01)?;
+            let m = minimal_half_turn_moment(p, integrator.settings(), -1.0, 0.01)?;
             let tangency = 0.7246 * p.m_n * p.g * p.e;
             println!("m_n = {} kg, feed = {}, M_r = {} N·m", p.m_n, p.feed_ratio, p.m_r);
             println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
-        "work-precision" => work_precision(&o, &drive)?,
-        _ => return Err("usage: screen-run steady|paper|transient|half-turn [options] (see the crate docs)".into()),
+        Command::WorkPrecision { unbalance } => work_precision(paper::machine(unbalance.unbalance), &drive)?,
     }
     Ok(())
 }
@@ -191,7 +257,7 @@ fn trajectory(
 
 /// Error against a converged reference and cost, per integrator setting, for a light and a
 /// heavy feed: 0.2 s of steady operation after 8 s of start-up, 1-ms communication steps.
-fn work_precision(o: &Options, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
+fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
     let reference_settings = Settings { tolerance: 1e-10, max_step: 2e-4, ..Settings::default() };
     let configs: Vec<(String, Settings)> = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
         .iter()
@@ -200,7 +266,7 @@ fn work_precision(o: &Options, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn
         .collect();
     println!("feed,method,setting,rhs_per_second,real_time_factor,max_body_error_m");
     for feed in [0.001, 0.4] {
-        let p = Params { feed_ratio: feed, ..o.params };
+        let p = Params { feed_ratio: feed, ..machine };
         let mut start = Simulator::new(p, Settings::default())?;
         start.step_driven(8.0, |_, w| drive(w))?;
         let reference = trajectory(&start, reference_settings, drive, 0.2)?.trajectory;
@@ -215,8 +281,7 @@ fn work_precision(o: &Options, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn
 }
 
 fn main() -> ExitCode {
-    let args: Vec<String> = std::env::args().skip(1).collect();
-    match run(&args) {
+    match run(Cli::parse().command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("screen-run: {e}");
