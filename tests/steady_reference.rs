@@ -1,9 +1,10 @@
 //! The steady state of the model core under the Kloss drive (docs/model.md, "Measurements"): the
-//! reference that the Python co-simulation of the FMU must reach. This test keeps
+//! reference that the Python co-simulation of the FMU must reach, measured from 1-ms samples
+//! with the core's own amplitude per revolution. This test keeps
 //! `tests/python/data/steady_core.csv` equal to what the core computes.
 
+use screen_model::measure::{amplitude_per_revolution, Sample};
 use screen_model::{Inputs, Params, Settings, Simulator};
-use std::f64::consts::TAU;
 use std::path::PathBuf;
 
 const H: f64 = 1e-3;
@@ -15,31 +16,6 @@ fn kloss(omega: f64) -> f64 {
     drives::Kloss::default().moment(omega)
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        (v[n / 2 - 1] + v[n / 2]) / 2.0
-    }
-}
-
-/// The median over complete vibrator revolutions of half the peak-to-peak of `q`, each
-/// revolution with the line through its end values removed (the slow drift).
-fn amplitude(phi: &[f64], t: &[f64], q: &[f64]) -> f64 {
-    let turn: Vec<f64> = phi.iter().map(|p| (p / TAU).floor()).collect();
-    let starts: Vec<usize> = (1..phi.len()).filter(|&i| turn[i] != turn[i - 1]).collect();
-    let halves = starts.windows(2).map(|w| {
-        let (a, b) = (w[0], w[1]);
-        let slope = (q[b] - q[a]) / (t[b] - t[a]);
-        let detrended = (a..=b).map(|i| q[i] - q[a] - slope * (t[i] - t[a]));
-        let (lo, hi) = detrended.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), d| (lo.min(d), hi.max(d)));
-        (hi - lo) / 2.0
-    });
-    median(halves.collect())
-}
-
 fn reference_path() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/python/data/steady_core.csv")
 }
@@ -47,23 +23,19 @@ fn reference_path() -> PathBuf {
 #[test]
 fn the_reference_is_the_cores_steady_state() {
     let mut core = Simulator::new(Params::throw_3_2(), Settings::default()).unwrap();
-    let (mut t, mut phi, mut x, mut y, mut omega) = (vec![], vec![], vec![], vec![], vec![]);
+    let mut samples = Vec::new();
     let steps = (END / H).round() as usize;
     for n in 1..=steps {
         core.step(H, &Inputs { m: kloss(core.outputs().omega), ..Inputs::default() }).unwrap();
         if n as f64 * H >= END - WINDOW - 1e-9 {
             let o = core.outputs();
-            t.push(n as f64 * H);
-            phi.push(o.phi);
-            x.push(o.x);
-            y.push(o.y);
-            omega.push(o.omega);
+            samples.push(Sample { t: n as f64 * H, x: o.x, y: o.y, alpha: o.alpha, phi: o.phi, omega: o.omega });
         }
     }
     let computed = [
-        ("omega", omega.iter().sum::<f64>() / omega.len() as f64),
-        ("A_x", amplitude(&phi, &t, &x)),
-        ("A_y", amplitude(&phi, &t, &y)),
+        ("omega", samples.iter().map(|s| s.omega).sum::<f64>() / samples.len() as f64),
+        ("A_x", amplitude_per_revolution(&samples, |s| s.x)),
+        ("A_y", amplitude_per_revolution(&samples, |s| s.y)),
     ];
     let csv: String = std::iter::once("quantity,value".to_string())
         .chain(computed.iter().map(|(q, v)| format!("{q},{v:e}")))
