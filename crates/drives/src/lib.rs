@@ -20,7 +20,8 @@ pub use run_up::RunUp;
 pub use steady::BrakeCurve;
 pub use supply::{DcBraking, Mains, Phase, Program, Start};
 
-use std::fmt;
+/// A parameter that cannot describe a drive: its name, value and why.
+pub use param_error::ParamError;
 
 /// Drive sense: the sign of the synchronous speed, of the driving moment and of the run-up speed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -49,22 +50,6 @@ impl Sense {
         }
     }
 }
-
-/// A parameter that cannot describe a drive: its name, value and why.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamError {
-    pub name: &'static str,
-    pub value: f64,
-    pub reason: &'static str,
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
-    }
-}
-
-impl std::error::Error for ParamError {}
 
 /// Checks that each named value is finite and positive; the first offender is named.
 pub(crate) fn require_positive(values: &[(&'static str, f64)]) -> Result<(), ParamError> {

@@ -1,6 +1,7 @@
 //! The machine's parameters (docs/model.md, "Parameters and defaults"), validated once.
 
-use std::fmt;
+/// A parameter that cannot describe a machine: its name, value and why.
+pub use param_error::ParamError;
 
 /// Every parameter of the model, in SI units. Symbols are the paper's.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -54,22 +55,6 @@ pub struct Params {
     /// `g`: gravitational acceleration, m/s².
     pub g: f64,
 }
-
-/// A parameter that cannot describe a machine: its name and value.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ParamError {
-    pub name: &'static str,
-    pub value: f64,
-    pub reason: &'static str,
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
-    }
-}
-
-impl std::error::Error for ParamError {}
 
 impl Default for Params {
     fn default() -> Self {

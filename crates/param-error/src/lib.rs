@@ -1,0 +1,22 @@
+//! A parameter that cannot describe a model: its name, value and why. The machine's parameters
+//! (`screen-model`) and the drives' (`drives`) are checked apart, and each crate stands alone,
+//! but a rejected value reads the same from either: one error type for both.
+#![forbid(unsafe_code)]
+
+use std::fmt;
+
+/// A parameter that cannot describe a model: its name (the paper's symbol), value and why.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamError {
+    pub name: &'static str,
+    pub value: f64,
+    pub reason: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
+    }
+}
+
+impl std::error::Error for ParamError {}
