@@ -6,8 +6,8 @@ use nalgebra::{Matrix4, Vector4};
 use crate::model::Model;
 
 /// The symmetric mass matrix `A(phi)`, from `(sin(phi), cos(phi))`.
-pub fn mass_matrix(m: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
-    let p = &m.p;
+pub fn mass_matrix(model: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
+    let p = &model.p;
     let mt = p.m_o + p.m_n;
     let (mne_s, mne_c) = (p.m_n * p.e * s, p.m_n * p.e * c);
     let mnh = p.m_n * p.h_o;
@@ -38,7 +38,7 @@ pub struct BodyLoads {
     /// `M_o`: bearing resistance moment (eq. 2g).
     pub bearing_moment: f64,
     /// `M`: drive moment.
-    pub m: f64,
+    pub drive_moment: f64,
     /// `Q_x`, `Q_y`: feeding and discharge forces.
     pub q_x: f64,
     pub q_y: f64,
@@ -46,17 +46,17 @@ pub struct BodyLoads {
 
 /// The vector `b` without the feed's forces (those enter through the sieve's Jacobians),
 /// from `(sin(phi), cos(phi))`.
-pub fn b_vector(m: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads) -> Vector4<f64> {
-    let p = &m.p;
+pub fn b_vector(model: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads) -> Vector4<f64> {
+    let p = &model.p;
     let mt = p.m_o + p.m_n;
     let centrifugal = p.m_n * p.e * phid * phid;
-    let gx = p.g * m.sin_beta;
+    let gx = p.g * model.sin_beta;
     Vector4::new(
         mt * gx - centrifugal * c + loads.rope[0] + loads.q_x,
-        -mt * p.g * m.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
+        -mt * p.g * model.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
         p.h_o * (p.m_n * gx - centrifugal * c) + loads.bearing_moment + loads.rope[2],
         // cos(phi + beta), expanded to save a second cosine.
-        loads.m - loads.bearing_moment - p.m_n * p.g * p.e * (c * m.cos_beta - s * m.sin_beta),
+        loads.drive_moment - loads.bearing_moment - p.m_n * p.g * p.e * (c * model.cos_beta - s * model.sin_beta),
     )
 }
 
@@ -91,11 +91,11 @@ pub fn solve_unpivoted(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64
 }
 
 /// `P_x`, `P_y`: the vibrator's interaction force on the body, recovered from eq. 2d, 2e.
-pub fn interaction_force(m: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
-    let p = &m.p;
+pub fn interaction_force(model: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
+    let p = &model.p;
     let e = p.e;
     [
-        p.m_n * p.g * m.sin_beta - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
-        -p.m_n * p.g * m.cos_beta - p.m_n * (qdd[1] + qdd[3] * e * c - phid * phid * e * s),
+        p.m_n * p.g * model.sin_beta - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
+        -p.m_n * p.g * model.cos_beta - p.m_n * (qdd[1] + qdd[3] * e * c - phid * phid * e * s),
     ]
 }

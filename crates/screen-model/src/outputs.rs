@@ -47,8 +47,8 @@ pub struct Outputs {
 }
 
 impl Outputs {
-    pub fn new(m: &Model, y: &State, dy: &State, f: &Forces) -> Self {
-        let p = interaction_force(m, y[PHI].sin_cos(), y[PHI + RATE], &f.qdd);
+    pub fn new(model: &Model, y: &State, dy: &State, f: &Forces) -> Self {
+        let p = interaction_force(model, y[PHI].sin_cos(), y[PHI + RATE], &f.qdd);
         let layer_x = [y[x_layer(0)], y[x_layer(1)], y[x_layer(2)], y[x_layer(3)]];
         Outputs {
             x: y[X],
@@ -67,8 +67,8 @@ impl Outputs {
             transport_velocity: (0..LAYERS).map(|i| y[xd_layer(i)]).sum::<f64>() / LAYERS as f64,
             layer_x,
             feed_y: std::array::from_fn(|i| std::array::from_fn(|j| y[y_elem(i, j)])),
-            sieve_y: std::array::from_fn(|j| y[Y] + m.lever[j] * y[ALPHA]),
-            energy: energy::mechanical(m, y),
+            sieve_y: std::array::from_fn(|j| y[Y] + model.lever[j] * y[ALPHA]),
+            energy: energy::mechanical(model, y),
             drive_work: y[W_DRIVE],
             bearing_loss: y[D_BEARING],
             rope_loss: y[D_ROPE],

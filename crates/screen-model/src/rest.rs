@@ -14,14 +14,14 @@ const MAX_ITERATIONS: usize = 50;
 
 /// Computes the rest state: the body's balance by Newton's method on the accelerations that
 /// the right-hand side gives, with the feed stuck and sticking.
-pub fn rest_state(m: &Model) -> (State, Modes) {
+pub fn rest_state(model: &Model) -> (State, Modes) {
     // The balance is sought on the ropes' loading branch; at rest they then hold still.
     let modes = Modes { rope: [Rope::Loading; 2], ..Modes::rest() };
     let mut q = Vector3::zeros();
     let accelerations = |q: &Vector3<f64>| {
-        let y = place(m, q);
+        let y = place(model, q);
         let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
-        evaluate(m, &y, Law::Modal(&modes), &Load::default(), &mut dy, &mut g);
+        evaluate(model, &y, Law::Modal(&modes), &Load::default(), &mut dy, &mut g);
         Vector3::new(dy[X + RATE], dy[Y + RATE], dy[ALPHA + RATE])
     };
     for _ in 0..MAX_ITERATIONS {
@@ -41,22 +41,22 @@ pub fn rest_state(m: &Model) -> (State, Modes) {
             None => break,
         }
     }
-    (place(m, &q), Modes::rest())
+    (place(model, &q), Modes::rest())
 }
 
 /// The machine at rest with the body at `q = (x, y, alpha)`: the unbalance hanging at
 /// `phi + beta = −pi/2`, each feed column compressed by the weight it carries.
-fn place(m: &Model, q: &Vector3<f64>) -> State {
+fn place(model: &Model, q: &Vector3<f64>) -> State {
     let mut y = [0.0; N];
     y[X] = q[0];
     y[Y] = q[1];
     y[ALPHA] = q[2];
-    y[PHI] = -std::f64::consts::FRAC_PI_2 - m.p.beta;
-    let weight = m.m_elem * m.p.g * m.cos_beta;
+    y[PHI] = -std::f64::consts::FRAC_PI_2 - model.p.beta;
+    let weight = model.m_elem * model.p.g * model.cos_beta;
     for j in 0..COLUMNS {
-        let mut level = q[1] + m.lever[j] * q[2];
+        let mut level = q[1] + model.lever[j] * q[2];
         for c in 0..LAYERS {
-            level -= (LAYERS - c) as f64 * weight / m.contact_stiffness(c);
+            level -= (LAYERS - c) as f64 * weight / model.contact_stiffness(c);
             y[y_elem(c, j)] = level;
         }
     }

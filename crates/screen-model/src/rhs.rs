@@ -52,11 +52,11 @@ pub struct Motion {
 }
 
 impl Motion {
-    pub fn of(m: &Model, y: &State) -> Motion {
+    pub fn of(model: &Model, y: &State) -> Motion {
         let mut pen = [[0.0; LAYERS]; COLUMNS];
         let mut pen_rate = [[0.0; LAYERS]; COLUMNS];
         for j in 0..COLUMNS {
-            let lever = m.lever[j];
+            let lever = model.lever[j];
             let (mut below, mut below_rate) = (y[Y] + lever * y[ALPHA], y[Y + RATE] + lever * y[ALPHA + RATE]);
             for c in 0..LAYERS {
                 let (pos, rate) = (y[y_elem(c, j)], y[yd_elem(c, j)]);
@@ -66,21 +66,21 @@ impl Motion {
             }
         }
         let mut slip = [0.0; LAYERS];
-        let mut lower = y[X + RATE] - m.p.w * y[ALPHA + RATE];
+        let mut lower = y[X + RATE] - model.p.w * y[ALPHA + RATE];
         for (c, v) in slip.iter_mut().enumerate() {
             *v = y[xd_layer(c)] - lower;
             lower = y[xd_layer(c)];
         }
         let q = [y[X], y[Y], y[ALPHA]];
         let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
-        Motion { pen, pen_rate, slip, ropes: ropes::kinematics(m, q, qd), rel: y[PHI + RATE] - y[ALPHA + RATE] }
+        Motion { pen, pen_rate, slip, ropes: ropes::kinematics(model, q, qd), rel: y[PHI + RATE] - y[ALPHA + RATE] }
     }
 
     /// Fills the switching functions of the modes that the motion alone bounds (docs/model.md,
     /// "Switching functions"); those of stuck contacts, sticking interfaces and held ropes are left as
     /// they are. True if any of those is in force.
-    pub fn switching(&self, m: &Model, md: &Modes, g: &mut [f64; NG]) -> bool {
-        let (ev, elastic) = (m.eps_v, m.elastic_contacts());
+    pub fn switching(&self, model: &Model, md: &Modes, g: &mut [f64; NG]) -> bool {
+        let (ev, elastic) = (model.eps_v, model.elastic_contacts());
         let mut by_force = false;
         for j in 0..COLUMNS {
             for c in 0..LAYERS {
@@ -101,7 +101,7 @@ impl Motion {
                 Some((a, b)) => (g[g_rope(i, 0)], g[g_rope(i, 1)]) = (a, b),
                 None => by_force = true,
             }
-            g[g_rope(i, 2)] = rope::switching_taut(md.rope_taut[i], m.s0 + self.ropes.f[i], EPS_GAP);
+            g[g_rope(i, 2)] = rope::switching_taut(md.rope_taut[i], model.s0 + self.ropes.f[i], EPS_GAP);
         }
         g[G_BEARING] = bearing::switching(md.bearing, self.rel, ev);
         by_force
@@ -110,9 +110,9 @@ impl Motion {
 
 /// Evaluates `dy = f(y)` under the given laws and fills the switching functions `g` of the
 /// modes (positive while a mode holds; with the literal law, `g` is left as it is).
-pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State, g: &mut [f64; NG]) -> Forces {
-    let p = &m.p;
-    let motion = Motion::of(m, y);
+pub fn evaluate(model: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State, g: &mut [f64; NG]) -> Forces {
+    let p = &model.p;
+    let motion = Motion::of(model, y);
     let Motion { pen, pen_rate, slip, ropes: rk, rel } = &motion;
     let rel = *rel;
     let (phi, phid) = (y[PHI], y[PHI + RATE]);
@@ -122,10 +122,10 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
     let mut held_rope = [false; 2];
     for i in 0..2 {
         s[i] = match law {
-            Law::Literal => rope_tension(rk.f[i], m.s0, p.k, p.psi, sgn(rk.fd[i])),
+            Law::Literal => rope_tension(rk.f[i], model.s0, p.k, p.psi, sgn(rk.fd[i])),
             Law::Modal(md) if !md.rope_taut[i] => 0.0,
             // A held rope's tension is the constraint's, found with the accelerations.
-            Law::Modal(md) => md.rope[i].tension(rk.f[i], m.s0, p.k, p.psi).unwrap_or_else(|| {
+            Law::Modal(md) => md.rope[i].tension(rk.f[i], model.s0, p.k, p.psi).unwrap_or_else(|| {
                 held_rope[i] = true;
                 0.0
             }),
@@ -135,26 +135,26 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         Law::Literal => sgn(rel),
         Law::Modal(md) => f64::from(md.bearing),
     };
-    let m_o = bearing::bearing_moment(p.c, p.m_r, phid, bearing_branch);
+    let bearing_moment = bearing::bearing_moment(p.c, p.m_r, phid, bearing_branch);
     let loads = BodyLoads {
-        rope: ropes::generalized_force(m, s, rk.delta),
-        bearing_moment: m_o,
-        m: load.m,
+        rope: ropes::generalized_force(model, s, rk.delta),
+        bearing_moment,
+        drive_moment: load.m,
         q_x: load.q_x,
         q_y: load.q_y,
     };
     let trig = phi.sin_cos();
-    let mut a = mass_matrix(m, trig);
-    let mut b = b_vector(m, trig, phid, &loads);
+    let mut a = mass_matrix(model, trig);
+    let mut b = b_vector(model, trig, phid, &loads);
 
     // Feed normal to the riddle (eq. 18): each column's contact forces.
-    let g_normal = p.g * m.cos_beta;
+    let g_normal = p.g * model.cos_beta;
     let mut columns = [Column::default(); COLUMNS];
     for j in 0..COLUMNS {
         let mut held = [false; LAYERS];
         let mut free = [0.0; LAYERS];
         for c in 0..LAYERS {
-            let (d, kc) = (pen[j][c], m.kc[c]);
+            let (d, kc) = (pen[j][c], model.kc[c]);
             free[c] = match law {
                 Law::Literal => impact_force(d, kc, p.r, sgn(pen_rate[j][c])),
                 Law::Modal(md) => md.contact[j][c].force(d, kc, p.r).unwrap_or_else(|| {
@@ -163,14 +163,14 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
                 }),
             };
         }
-        columns[j].solve(&held, &free, &m.elements, g_normal);
+        columns[j].solve(&held, &free, &model.elements, g_normal);
     }
 
     // Feed along the riddle (eq. 19): the normal load of each interface, affine in
     // (ydd, alphadd) through the columns on the sieve, and the layers' tractions.
     let mut normal = [Lin::ZERO; LAYERS];
     for (c, n) in normal.iter_mut().enumerate() {
-        for (col, lever) in columns.iter().zip(m.lever) {
+        for (col, lever) in columns.iter().zip(model.lever) {
             n.c += col.offset[c];
             n.y += col.slope[c];
             n.alpha += col.slope[c] * lever;
@@ -189,10 +189,10 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         }
     }
     let sieve_along = Lin { x: 1.0, alpha: -p.w, ..Lin::ZERO };
-    let layers = Layers::solve(&held, &free, sieve_along, &m.layers, p.g * m.sin_beta);
+    let layers = Layers::solve(&held, &free, sieve_along, &model.layers, p.g * model.sin_beta);
 
     // The body feels −F0_j at the sieve point under column j and −T0 along the sieve.
-    for (col, lever) in columns.iter().zip(m.lever) {
+    for (col, lever) in columns.iter().zip(model.lever) {
         let (k, f) = (col.slope[0], col.offset[0]);
         a[(1, 1)] += k;
         a[(1, 2)] += k * lever;
@@ -209,7 +209,7 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         b[r] -= jac * t0.c;
     }
     let qdd = if held_rope[0] || held_rope[1] {
-        solve_with_held_ropes(m, &a, &b, rk, held_rope, &mut s)
+        solve_with_held_ropes(model, &a, &b, rk, held_rope, &mut s)
     } else {
         solve_unpivoted(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
     };
@@ -223,7 +223,7 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
     let mut impact_loss = 0.0;
     let mut forces = [[0.0; LAYERS]; COLUMNS];
     for j in 0..COLUMNS {
-        let sieve_acc = ydd + m.lever[j] * alphadd;
+        let sieve_acc = ydd + model.lever[j] * alphadd;
         for c in 0..LAYERS {
             let (acc, f) = columns[j].at(c, sieve_acc);
             dy[y_elem(c, j)] = y[yd_elem(c, j)];
@@ -234,7 +234,7 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
                 Law::Literal => pen[j][c] > 0.0,
                 Law::Modal(md) => md.contact[j][c] != Contact::Free,
             };
-            let spring = if engaged { m.kc[c] * pen[j][c] } else { 0.0 };
+            let spring = if engaged { model.kc[c] * pen[j][c] } else { 0.0 };
             impact_loss += (f - spring) * pen_rate[j][c];
         }
     }
@@ -247,29 +247,29 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         friction_loss -= tractions[c] * slip[c];
     }
     dy[W_DRIVE] = load.m * phid;
-    dy[D_BEARING] = m_o * rel;
+    dy[D_BEARING] = bearing_moment * rel;
     let taut = |i: usize| match law {
-        Law::Literal => m.s0 + rk.f[i] > 0.0,
+        Law::Literal => model.s0 + rk.f[i] > 0.0,
         Law::Modal(md) => md.rope_taut[i],
     };
-    dy[D_ROPE] = (0..2).filter(|&i| taut(i)).map(|i| (s[i] - p.k * (m.s0 + rk.f[i])) * rk.fd[i]).sum();
+    dy[D_ROPE] = (0..2).filter(|&i| taut(i)).map(|i| (s[i] - p.k * (model.s0 + rk.f[i])) * rk.fd[i]).sum();
     dy[D_IMPACT] = impact_loss;
     dy[D_FRICTION] = friction_loss;
 
     if let Law::Modal(md) = law {
-        if motion.switching(m, md, g) {
+        if motion.switching(model, md, g) {
             let normal_at = normal.map(|n| n.at(xdd, ydd, alphadd));
-            switching_by_force(m, md, &motion, &forces, &normal_at, &tractions, &s, g);
+            switching_by_force(model, md, &motion, &forces, &normal_at, &tractions, &s, g);
         }
     }
-    Forces { qdd, s, bearing_moment: m_o, sieve_normal: forces.iter().map(|c| c[0]).sum() }
+    Forces { qdd, s, bearing_moment, sieve_normal: forces.iter().map(|c| c[0]).sum() }
 }
 
 /// Fills the switching functions of the stuck contacts, sticking interfaces and held ropes:
 /// their constraint forces stay within the laws' bounds.
 #[allow(clippy::too_many_arguments)]
 fn switching_by_force(
-    m: &Model,
+    model: &Model,
     md: &Modes,
     motion: &Motion,
     forces: &[[f64; LAYERS]; COLUMNS],
@@ -278,26 +278,26 @@ fn switching_by_force(
     s: &[f64; 2],
     g: &mut [f64; NG],
 ) {
-    let p = &m.p;
+    let p = &model.p;
     for j in 0..COLUMNS {
         for c in 0..LAYERS {
             if md.contact[j][c] == Contact::Stuck {
-                let spring = m.kc[c] * motion.pen[j][c];
+                let spring = model.kc[c] * motion.pen[j][c];
                 (g[g_contact(j, c, 0)], g[g_contact(j, c, 1)]) =
-                    Contact::switching_by_force(forces[j][c], spring, p.r, m.eps_f);
+                    Contact::switching_by_force(forces[j][c], spring, p.r, model.eps_f);
             }
         }
     }
     for c in 0..LAYERS {
         if md.friction[c] == Friction::Stick {
             (g[g_friction(c, 0)], g[g_friction(c, 1)]) =
-                Friction::switching_by_force(tractions[c], normal[c], p.mu, m.eps_f);
+                Friction::switching_by_force(tractions[c], normal[c], p.mu, model.eps_f);
         }
     }
     for i in 0..2 {
         if md.rope[i] == Rope::Held {
-            let loading = p.k * (m.s0 + motion.ropes.f[i]);
-            (g[g_rope(i, 0)], g[g_rope(i, 1)]) = Rope::switching_by_force(s[i], loading, p.psi, m.eps_rope);
+            let loading = p.k * (model.s0 + motion.ropes.f[i]);
+            (g[g_rope(i, 0)], g[g_rope(i, 1)]) = Rope::switching_by_force(s[i], loading, p.psi, model.eps_rope);
         }
     }
 }
@@ -305,7 +305,7 @@ fn switching_by_force(
 /// Solves `A·qdd = b + Σ S_i·n_i` with `n_i·qdd = l_i·delta_i'²` (the elongation's
 /// acceleration zero) for the held ropes, whose tensions `S_i` it writes into `s`.
 fn solve_with_held_ropes(
-    m: &Model,
+    model: &Model,
     a: &Matrix4<f64>,
     b: &Vector4<f64>,
     rk: &ropes::RopeKinematics,
@@ -322,7 +322,7 @@ fn solve_with_held_ropes(
             big[(row, row)] = 1.0;
             continue;
         }
-        let n = ropes::direction(m, i, rk.delta[i]);
+        let n = ropes::direction(model, i, rk.delta[i]);
         for k in 0..4 {
             big[(k, row)] = -n[k];
             big[(row, k)] = n[k];

@@ -23,9 +23,9 @@ pub struct RopeKinematics {
 /// rope 1 (its normal displacement is `y + alpha·a`), −1 for rope 2.
 const SIGN_A: [f64; 2] = [1.0, -1.0];
 
-pub fn kinematics(m: &Model, q: [f64; 3], qd: [f64; 3]) -> RopeKinematics {
-    let p = &m.p;
-    let (sb, cb) = (m.sin_beta, m.cos_beta);
+pub fn kinematics(model: &Model, q: [f64; 3], qd: [f64; 3]) -> RopeKinematics {
+    let p = &model.p;
+    let (sb, cb) = (model.sin_beta, model.cos_beta);
     let lengths = [p.l1, p.l2];
     let mut out = RopeKinematics::default();
     for i in 0..2 {
@@ -49,22 +49,22 @@ pub fn kinematics(m: &Model, q: [f64; 3], qd: [f64; 3]) -> RopeKinematics {
 /// `n_i`: the generalized force on `(x, y, alpha, phi)` of a unit tension in rope i (eq. 9
 /// with the rope terms of eq. 2a–2c). It is `−∂f_i/∂q`, so the elongation rate is
 /// `fd_i = −n_i·qd`.
-pub fn direction(m: &Model, i: usize, delta: f64) -> [f64; 4] {
-    let (sb, cb) = (m.sin_beta, m.cos_beta);
+pub fn direction(model: &Model, i: usize, delta: f64) -> [f64; 4] {
+    let (sb, cb) = (model.sin_beta, model.cos_beta);
     let sx = -(sb + delta * cb);
     let sy = cb - delta * sb;
-    [sx, sy, m.p.h * sx + SIGN_A[i] * m.p.a * sy, 0.0]
+    [sx, sy, model.p.h * sx + SIGN_A[i] * model.p.a * sy, 0.0]
 }
 
 /// Generalized force of the two tensions on `(x, y, alpha)`:
 /// `(S1x + S2x, S1y + S2y, h·(S1x + S2x) + a·(S1y − S2y))`.
-pub fn generalized_force(m: &Model, s: [f64; 2], delta: [f64; 2]) -> [f64; 3] {
-    let (n1, n2) = (direction(m, 0, delta[0]), direction(m, 1, delta[1]));
+pub fn generalized_force(model: &Model, s: [f64; 2], delta: [f64; 2]) -> [f64; 3] {
+    let (n1, n2) = (direction(model, 0, delta[0]), direction(model, 1, delta[1]));
     [0, 1, 2].map(|k| s[0] * n1[k] + s[1] * n2[k])
 }
 
 /// Potential energy of a taut rope spring, `½·k·(s0 + f)²`, relative to the unstretched rope.
-pub fn potential(m: &Model, f: f64) -> f64 {
-    let e = (m.s0 + f).max(0.0);
-    0.5 * m.p.k * e * e
+pub fn potential(model: &Model, f: f64) -> f64 {
+    let e = (model.s0 + f).max(0.0);
+    0.5 * model.p.k * e * e
 }

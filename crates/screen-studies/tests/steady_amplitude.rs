@@ -9,11 +9,11 @@ use screen_studies::scenarios::steady;
 
 /// `K = −∂Q/∂q` of the rope forces at the frame origin (the gravity of the body is uniform
 /// and adds no stiffness).
-fn rope_stiffness(m: &Model) -> Matrix3<f64> {
+fn rope_stiffness(model: &Model) -> Matrix3<f64> {
     let force = |q: Vector3<f64>| {
-        let rk = ropes::kinematics(m, [q[0], q[1], q[2]], [0.0; 3]);
-        let s = rk.f.map(|f| m.p.k * (m.s0 + f));
-        Vector3::from(ropes::generalized_force(m, s, rk.delta))
+        let rk = ropes::kinematics(model, [q[0], q[1], q[2]], [0.0; 3]);
+        let s = rk.f.map(|f| model.p.k * (model.s0 + f));
+        Vector3::from(ropes::generalized_force(model, s, rk.delta))
     };
     let mut k = Matrix3::zeros();
     for c in 0..3 {
@@ -27,13 +27,13 @@ fn rope_stiffness(m: &Model) -> Matrix3<f64> {
 /// Amplitudes of `x`, `y` of the linear machine under the rotating unbalance at speed `omega`:
 /// force `m_n·e·omega²·(−cos, sin, −H_o·cos)(omega·t)` (eq. 2a–2c at constant speed).
 fn linear_response(p: &Params, omega: f64) -> (f64, f64) {
-    let m = Model::new(*p).unwrap();
-    let a = screen_model::body::mass_matrix(&m, (0.0, 1.0));
+    let model = Model::new(*p).unwrap();
+    let a = screen_model::body::mass_matrix(&model, (0.0, 1.0));
     let mass = a.fixed_view::<3, 3>(0, 0).into_owned();
     let f = p.m_n * p.e * omega * omega;
     // Complex amplitudes of the forcing: cos ↦ 1, sin ↦ −i.
     let force = Vector3::new(Complex::new(-f, 0.0), Complex::new(0.0, -f), Complex::new(-p.h_o * f, 0.0));
-    let dynamic = (rope_stiffness(&m) - mass * (omega * omega)).map(|v| Complex::new(v, 0.0));
+    let dynamic = (rope_stiffness(&model) - mass * (omega * omega)).map(|v| Complex::new(v, 0.0));
     let x = dynamic.lu().solve(&force).unwrap();
     (x[0].norm(), x[1].norm())
 }
