@@ -14,6 +14,7 @@ use drives::{Kloss, Program};
 use screen_model::measure::running::Measured;
 use screen_model::{Outputs, Params, Settings, Simulator};
 use screen_studies::coupled::CoupledRun;
+use screen_studies::paper;
 use std::error::Error;
 use std::io::{BufWriter, Write};
 use InductionMotor::Params as MotorParams;
@@ -88,9 +89,8 @@ fn value(args: &[String], name: &str, default: f64) -> Result<f64, Box<dyn Error
 
 fn main() -> Result<(), Box<dyn Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let unbalance = value(&args, "--unbalance", 11.0)?;
-    let mut screen = if unbalance > 15.0 { Params::throw_5_4() } else { Params::throw_3_2() };
-    screen.feed_ratio = value(&args, "--feed", 0.2)?;
+    let machine = paper::machine(value(&args, "--unbalance", 11.0)?);
+    let screen = Params { feed_ratio: value(&args, "--feed", 0.2)?, ..machine };
     // The motor's parameters as the FMU's start values, with the program of the options.
     let motor = MotorParams {
         t_off: value(&args, "--t-off", 15.0)?,
