@@ -53,7 +53,7 @@ def monolithic_output(motor, *options):
         "--release",
         "--quiet",
         "-p",
-        "induction-motor-fmu",
+        "screen-studies",
         "--example",
         "monolithic",
         "--",

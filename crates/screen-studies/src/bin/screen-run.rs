@@ -1,0 +1,291 @@
+//! Runs the scenarios of docs/model.md natively, with the drive inside the integrator, and
+//! prints what docs/model.md measures (`screen-run --help` lists the commands and options).
+
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use drives::{InductionMotor, Kloss, Machine, Mains, Program};
+use screen_model::{state, Method, Params, Settings, Simulator};
+use screen_studies::coupled::CoupledRun;
+use screen_studies::paper;
+use screen_studies::scenarios::{minimal_half_turn_moment, steady, transient, transient_of};
+
+/// The scenarios of docs/model.md, run natively with the drive inside the integrator.
+#[derive(Parser)]
+#[command(name = "screen-run")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Steady operation: 12 s of Kloss start-up from rest, measured over the last 2 s.
+    Steady {
+        #[command(flatten)]
+        machine: MachineArgs,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// The paper's ten steady cases (data/paper.csv) beside its numbers.
+    Paper {
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// Start-up from rest, switch-off and coasting to the first reversal of the vibrator.
+    Transient {
+        #[command(flatten)]
+        machine: MachineArgs,
+        /// Switch-off time of the supply, s.
+        #[arg(long, default_value_t = 15.0, value_name = "S")]
+        t_off: f64,
+        /// The drive: the Kloss characteristic, or the dq induction motor integrated with the screen.
+        #[arg(long, value_enum, default_value_t = Drive::Kloss)]
+        drive: Drive,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// The minimal constant moment that lifts the hanging unbalance over the top from rest.
+    HalfTurn {
+        #[command(flatten)]
+        machine: MachineArgs,
+        /// With the paper's increased bearing resistance M_r (Table 3).
+        #[arg(long)]
+        resistance: bool,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// Error against a converged run and cost per integrator setting, light and heavy feed, as CSV.
+    WorkPrecision {
+        #[command(flatten)]
+        unbalance: UnbalanceArg,
+    },
+}
+
+#[derive(Args)]
+struct UnbalanceArg {
+    /// The unbalanced mass m_n, kg: 11 (throw 3.2) or 20 (throw 5.4).
+    #[arg(long, default_value_t = 11.0, value_name = "KG", value_parser = paper_unbalance)]
+    unbalance: f64,
+}
+
+/// One of the paper's two machines: 11 or 20 kg.
+fn paper_unbalance(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(m_n) if m_n == 11.0 || m_n == 20.0 => Ok(m_n),
+        _ => Err(format!("the paper's machines have 11 or 20 kg, not {text}")),
+    }
+}
+
+/// The machine: one of the paper's two, with its feed.
+#[derive(Args)]
+struct MachineArgs {
+    #[command(flatten)]
+    unbalance: UnbalanceArg,
+    /// Feed mass as a fraction of m_o.
+    #[arg(long, default_value_t = Params::default().feed_ratio, value_name = "F")]
+    feed: f64,
+}
+
+impl MachineArgs {
+    fn params(&self) -> Params {
+        Params { feed_ratio: self.feed, ..paper::machine(self.unbalance.unbalance) }
+    }
+}
+
+#[derive(Args)]
+struct IntegratorArgs {
+    /// The integrator: Dormand–Prince with located events, or fixed-step RK4.
+    #[arg(long, value_enum, default_value_t = MethodArg::Events)]
+    method: MethodArg,
+    /// Local error tolerance of the event integrator.
+    #[arg(long, default_value_t = Settings::default().tolerance, value_name = "T")]
+    tolerance: f64,
+    /// Largest step of the event integrator, s.
+    #[arg(long, default_value_t = Settings::default().max_step, value_name = "S")]
+    max_step: f64,
+    /// Step of RK4, s.
+    #[arg(long, default_value_t = Settings::default().rk4_step, value_name = "S")]
+    step: f64,
+}
+
+impl IntegratorArgs {
+    fn settings(&self) -> Settings {
+        let method = match self.method {
+            MethodArg::Events => Method::Events,
+            MethodArg::Rk4 => Method::Rk4,
+        };
+        Settings {
+            method,
+            tolerance: self.tolerance,
+            max_step: self.max_step,
+            rk4_step: self.step,
+            ..Settings::default()
+        }
+    }
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum MethodArg {
+    Events,
+    Rk4,
+}
+
+#[derive(Clone, Copy, PartialEq, ValueEnum)]
+enum Drive {
+    Kloss,
+    Dq,
+}
+
+fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
+    let kloss = Kloss::default();
+    let drive = |omega: f64| kloss.moment(omega);
+    let clock = Instant::now();
+    match command {
+        Command::Steady { machine, integrator } => {
+            let p = machine.params();
+            let s = steady(p, integrator.settings(), &drive, 12.0)?;
+            println!("m_n = {} kg, feed = {}", p.m_n, p.feed_ratio);
+            println!(
+                "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
+                s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
+            );
+            println!(
+                "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} probes, {:.0} events, \
+                 {:.0} steps, {:.0} rejected",
+                s.rhs_per_second,
+                s.locating_per_second,
+                s.probes_per_second,
+                s.events_per_second,
+                s.steps_per_second,
+                s.rejected_per_second
+            );
+            println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
+        }
+        Command::Paper { integrator } => {
+            println!("| m_n | feed | A_x model | A_x paper | A_y model | A_y paper | omega | k_p | v model | v paper | rhs/s |");
+            println!("|---|---|---|---|---|---|---|---|---|---|---|");
+            for case in paper::cases() {
+                let s = steady(case.params(), integrator.settings(), &drive, 12.0)?;
+                let paper_v = case.v.map_or("–".to_string(), |v| format!("{v:.3}"));
+                println!(
+                    "| {} | {} | {:.5} | {} | {:.5} | {} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",
+                    case.m_n,
+                    case.feed,
+                    s.a_x,
+                    case.a_x,
+                    s.a_y,
+                    case.a_y,
+                    s.omega,
+                    s.k_p,
+                    s.v_transport,
+                    s.rhs_per_second
+                );
+            }
+            println!("wall {:.1} s", clock.elapsed().as_secs_f64());
+        }
+        Command::Transient { machine, t_off, drive: which, integrator } => {
+            let (p, settings) = (machine.params(), integrator.settings());
+            let t = if which == Drive::Dq {
+                let program = Program::direct_on_line(0.0, t_off);
+                let motor = InductionMotor::new(Machine::default(), Mains::default(), program)?;
+                let mut run = CoupledRun::new(p, settings, motor)?;
+                transient_of(&mut run, t_off, t_off + 120.0)?
+            } else {
+                transient(p, settings, &drive, t_off, t_off + 120.0)?
+            };
+            println!("m_n = {} kg, feed = {}, supply off at {} s", p.m_n, p.feed_ratio, t_off);
+            println!(
+                "start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+                t.start_up[0], t.start_up[1], t.start_up[2]
+            );
+            println!(
+                "coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+                t.coasting[0], t.coasting[1], t.coasting[2]
+            );
+            println!("coasting time: {:.2} s", t.coasting_time);
+            println!("wall {:.2} s", clock.elapsed().as_secs_f64());
+        }
+        Command::HalfTurn { machine, resistance, integrator } => {
+            let mut p = machine.params();
+            if resistance {
+                p.m_r = p.increased_resistance();
+            }
+            let m = minimal_half_turn_moment(p, integrator.settings(), -1.0, 0.01)?;
+            let tangency = 0.7246 * p.m_n * p.g * p.e;
+            println!("m_n = {} kg, feed = {}, M_r = {} N·m", p.m_n, p.feed_ratio, p.m_r);
+            println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
+            println!("wall {:.2} s", clock.elapsed().as_secs_f64());
+        }
+        Command::WorkPrecision { unbalance } => work_precision(paper::machine(unbalance.unbalance), &drive)?,
+    }
+    Ok(())
+}
+
+/// A run of the work-precision study: the body's `(x, y)` every millisecond, the wall time per
+/// simulated second (median of three) and the right-hand sides per simulated second.
+struct Run {
+    trajectory: Vec<[f64; 2]>,
+    wall: f64,
+    rhs: f64,
+}
+
+fn trajectory(
+    start: &Simulator,
+    settings: Settings,
+    drive: &dyn Fn(f64) -> f64,
+    window: f64,
+) -> Result<Run, Box<dyn std::error::Error>> {
+    let mut walls = Vec::new();
+    let mut out = Vec::new();
+    let mut evals = 0;
+    for _ in 0..3 {
+        let mut sim = start.with_settings(settings)?;
+        out.clear();
+        let clock = Instant::now();
+        for _ in 0..(window / 1e-3).round() as usize {
+            sim.step_driven(1e-3, |_, w| drive(w))?;
+            out.push([sim.state()[state::X], sim.state()[state::Y]]);
+        }
+        walls.push(clock.elapsed().as_secs_f64() / window);
+        evals = sim.stats().rhs_evals;
+    }
+    walls.sort_by(f64::total_cmp);
+    Ok(Run { trajectory: out, wall: walls[1], rhs: evals as f64 / window })
+}
+
+/// Error against a converged reference and cost, per integrator setting, for a light and a
+/// heavy feed: 0.2 s of steady operation after 8 s of start-up, 1-ms communication steps.
+fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
+    let reference_settings = Settings { tolerance: 1e-10, max_step: 2e-4, ..Settings::default() };
+    let configs: Vec<(String, Settings)> = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+        .iter()
+        .map(|&t| (format!("events tol {t:e}"), Settings { tolerance: t, ..Settings::default() }))
+        .chain([2e-5, 1e-5, 4e-6, 2e-6, 1e-6].iter().map(|&h| (format!("rk4 h {h:e}"), Settings::rk4(h))))
+        .collect();
+    println!("feed,method,setting,rhs_per_second,real_time_factor,max_body_error_m");
+    for feed in [0.001, 0.4] {
+        let p = Params { feed_ratio: feed, ..machine };
+        let mut start = Simulator::new(p, Settings::default())?;
+        start.step_driven(8.0, |_, w| drive(w))?;
+        let reference = trajectory(&start, reference_settings, drive, 0.2)?.trajectory;
+        for (name, settings) in &configs {
+            let Run { trajectory: run, wall, rhs } = trajectory(&start, *settings, drive, 0.2)?;
+            let error = run.iter().zip(&reference).map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max);
+            let (method, setting) = name.split_once(' ').unwrap_or((name, ""));
+            println!("{feed},{method},{setting},{rhs:.0},{:.1},{error:.3e}", 1.0 / wall);
+        }
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse().command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("screen-run: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}
