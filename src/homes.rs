@@ -98,6 +98,7 @@ pub fn home(var: Var) -> Home {
         Var::w => Param(|p| &mut p.w),
         Var::g => Param(|p| &mut p.g),
         Var::J_rotor => Param(|p| &mut p.j_rotor),
+        Var::d0 => Param(|p| &mut p.d0),
         Var::integrator => Method,
         Var::tolerance => Setting(|s| &mut s.tolerance),
         Var::max_step => Setting(|s| &mut s.max_step),

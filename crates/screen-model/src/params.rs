@@ -51,6 +51,9 @@ pub struct Params {
     pub d2: f64,
     /// `w`: depth of the sieve surface below `c_o`, m.
     pub w: f64,
+    /// `d0`: offset of the feed columns' centre from `c_o` along the riddle, positive up the
+    /// slope (towards the feed end), m.
+    pub d0: f64,
     /// `g`: gravitational acceleration, m/s².
     pub g: f64,
 }
@@ -104,6 +107,7 @@ impl Params {
             d1: 0.3,
             d2: 0.9,
             w: 0.15,
+            d0: 0.0,
             g: 9.81,
         }
     }
@@ -122,8 +126,11 @@ impl Params {
         }
     }
 
-    /// Every parameter with its symbol, in the order of the paper's list.
-    pub fn named(&self) -> [(&'static str, f64); 24] {
+    /// How many parameters there are.
+    pub const COUNT: usize = 25;
+
+    /// Every parameter with its symbol, in the order of the paper's list (`d0` after `w`).
+    pub fn named(&self) -> [(&'static str, f64); Self::COUNT] {
         [
             ("m_o", self.m_o),
             ("J_co", self.j_co),
@@ -148,13 +155,14 @@ impl Params {
             ("d1", self.d1),
             ("d2", self.d2),
             ("w", self.w),
+            ("d0", self.d0),
             ("g", self.g),
         ]
     }
 
     /// The inverse of [`Params::named`].
-    pub fn from_values(v: [f64; 24]) -> Self {
-        let [m_o, j_co, m_n, e, j_rotor, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, g] =
+    pub fn from_values(v: [f64; Self::COUNT]) -> Self {
+        let [m_o, j_co, m_n, e, j_rotor, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, d0, g] =
             v;
         Params {
             m_o,
@@ -180,6 +188,7 @@ impl Params {
             d1,
             d2,
             w,
+            d0,
             g,
         }
     }
@@ -253,9 +262,10 @@ impl Params {
         self.feed_ratio * self.m_o / 16.0
     }
 
-    /// `p = (−d2, −d1, +d1, +d2)`: the lever of each feed column about `c_o` (column 1 at the lower end).
+    /// `p = (d0 − d2, d0 − d1, d0 + d1, d0 + d2)`: the lever of each feed column about `c_o`
+    /// (column 1 at the lower end; `d0` = 0 is the paper's layout, symmetric about `c_o`).
     pub fn p(&self) -> [f64; 4] {
-        [-self.d2, -self.d1, self.d1, self.d2]
+        [self.d0 - self.d2, self.d0 - self.d1, self.d0 + self.d1, self.d0 + self.d2]
     }
 }
 

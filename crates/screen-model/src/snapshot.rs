@@ -2,7 +2,7 @@
 //! continues bit-identically in another.
 //!
 //! Layout (little endian): magic `SSCR`, version u32, payload, FNV-1a 64 hash of all before
-//! it. Payload: parameters (24 f64), settings (method u8, friction u8, 4 f64), time, state
+//! it. Payload: parameters (`Params::COUNT` f64), settings (method u8, friction u8, 4 f64), time, state
 //! (53 f64), modes, inputs (6 f64), proposed step, work counters (6 u64), running measures
 //! (`Measures::VALUES` f64).
 
@@ -18,10 +18,10 @@ use crate::simulator::{Checkpoint, Simulator};
 use crate::state::{Inputs, N};
 
 const MAGIC: &[u8; 4] = b"SSCR";
-const VERSION: u32 = 3;
+const VERSION: u32 = 4;
 /// Length of a snapshot in bytes.
 pub const SNAPSHOT_LEN: usize =
-    4 + 4 + 24 * 8 + 2 + 4 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + Measures::VALUES * 8 + 8;
+    4 + 4 + Params::COUNT * 8 + 2 + 4 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + Measures::VALUES * 8 + 8;
 
 /// Why bytes are not a snapshot of this model.
 #[derive(Clone, Debug, PartialEq)]
@@ -122,7 +122,7 @@ impl Simulator {
             return Err(SnapshotError::Corrupted);
         }
         let mut r = Reader { bytes, at: 8 };
-        let mut values = [0.0; 24];
+        let mut values = [0.0; Params::COUNT];
         values.iter_mut().for_each(|v| *v = r.f64());
         let params = Params::from_values(values);
         let flags: [u8; 2] = r.take();
