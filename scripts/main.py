@@ -12,8 +12,9 @@ it within 1 % of the monolithic run (README, "The communication step"), with the
 extrapolated by the FMUs' output derivatives (--hold: a zero-order hold instead).
 
 Scenarios by name: default (11 kg, feed 0.2), soft-start (V/f ramp over 4 s), braked-stop (DC
-injection 40 V for 10 s after switch-off), and the paper's ten cases paper-<m_n>-<feed>, e.g.
-paper-20-0.3. A scenario file is JSON: {"screen": {start values}, "motor": {start values},
+injection 40 V for 10 s after switch-off), the paper's ten cases paper-<m_n>-<feed>, e.g.
+paper-20-0.3, and paper_fit: the screen's preset of that name with the Kloss drive and the drive
+constants it was fitted with (data/presets.csv; docs/paper-reproduction.md). A scenario file is JSON: {"screen": {start values}, "motor": {start values},
 "stop": seconds}; its values override the options. For soft-start and braked-stop the summary
 also runs direct-on-line with free coasting and compares the resonance maxima.
 """
@@ -45,6 +46,16 @@ STEP = 1e-2
 FINE_STEP, FINE_FOR = 1e-3, 0.5
 # What each named scenario changes in the motor's start values.
 NAMED = {"default": {}, "soft-start": {"t_ramp": 4.0}, "braked-stop": {"t_dc": 10.0, "U_dc": 40.0}}
+# The screen FMU's `preset` codes of the presets of data/presets.csv.
+PRESETS = {"paper_fit": 1}
+
+
+def preset_scenario(name):
+    """A preset: the screen's code, and the Kloss drive with the preset's motor rows."""
+    with open(ROOT / "data" / "presets.csv", newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["preset"] == name]
+    motor = {r["parameter"]: float(r["value"]) for r in rows if r["fmu"] == "motor"}
+    return {"screen": {"preset": PRESETS[name]}, "motor": {"drive_model": MOTOR_CODES["kloss"], **motor}}
 
 
 def parse(argv):
@@ -76,10 +87,12 @@ def scenario(args):
             sys.exit(f"{name}: not one of the paper's cases {PAPER_CASES}")
     elif name in NAMED:
         extra["motor"] = NAMED[name]
+    elif name in PRESETS:
+        extra = preset_scenario(name)
     elif Path(name).is_file():
         extra = {"screen": {}, "motor": {}, **json.loads(Path(name).read_text())}
     else:
-        sys.exit(f"unknown scenario {name!r}: {', '.join(NAMED)}, paper-<m_n>-<feed> or a JSON file")
+        sys.exit(f"unknown scenario {name!r}: {', '.join([*NAMED, *PRESETS])}, paper-<m_n>-<feed> or a JSON file")
     # The screen's second maxima count from the switch-off: the coasting maxima.
     screen = {"feed_ratio": feed, "m_n": m_n, "t_since": motor["t_off"]}
     screen.update(extra["screen"])

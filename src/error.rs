@@ -15,6 +15,8 @@ pub enum ScreenError {
     Unsupported(Unsupported),
     /// An `integrator` value that names no method.
     Integrator(i32),
+    /// A `preset` that names no preset, or a row of data/presets.csv that names no parameter.
+    Preset(String),
     /// A variable asked for through a function of another type.
     NoSuchValue {
         var: Var,
@@ -39,6 +41,7 @@ impl fmt::Display for ScreenError {
             ScreenError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
             ScreenError::Unsupported(e) => e.fmt(f),
             ScreenError::Integrator(i) => write!(f, "integrator = {i} names no method (1: events, 2: rk4)"),
+            ScreenError::Preset(message) => f.write_str(message),
             ScreenError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
             ScreenError::NotInitialized => f.write_str("the model was not initialized"),
             ScreenError::InputOutOfRange { var, value, rate } => {

@@ -22,6 +22,8 @@ pub enum Home {
     Method,
     /// `Settings::friction`, a Boolean.
     LiteralFriction,
+    /// The code of the preset last applied (`presets.rs`), an Integer.
+    Preset,
 }
 
 pub fn home(var: Var) -> Home {
@@ -99,6 +101,7 @@ pub fn home(var: Var) -> Home {
         Var::g => Param(|p| &mut p.g),
         Var::J_rotor => Param(|p| &mut p.j_rotor),
         Var::d0 => Param(|p| &mut p.d0),
+        Var::preset => Preset,
         Var::integrator => Method,
         Var::tolerance => Setting(|s| &mut s.tolerance),
         Var::max_step => Setting(|s| &mut s.max_step),

@@ -7,6 +7,7 @@
 
 mod error;
 mod homes;
+mod presets;
 mod screen;
 
 /// The table generated from the modelDescription by `build.rs`.

@@ -4,6 +4,7 @@
 
 use crate::error::ScreenError;
 use crate::homes::{home, Home};
+use crate::presets;
 use crate::variables::{Var, DESCRIPTION};
 use fmi2_export::{Causality, Description, Model, Reader, Unsupported, Writer};
 use screen_model::measure::running::Measured;
@@ -15,6 +16,8 @@ struct Values {
     params: Params,
     settings: Settings,
     inputs: Inputs,
+    /// The `preset` code last applied.
+    preset: i32,
 }
 
 pub struct Screen {
@@ -25,6 +28,8 @@ pub struct Screen {
     outputs: Option<Outputs>,
     /// The running measures at the simulator's current time, read when first asked for.
     measured: Option<Measured>,
+    /// What the last call did, for the log.
+    event: Option<String>,
 }
 
 /// The `integrator` enumeration of the modelDescription.
@@ -98,7 +103,7 @@ impl Model for Screen {
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
     fn new() -> Self {
-        Screen { values: Values::default(), simulator: None, outputs: None, measured: None }
+        Screen { values: Values::default(), simulator: None, outputs: None, measured: None, event: None }
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, ScreenError> {
@@ -110,7 +115,7 @@ impl Model for Screen {
             Home::Input { value, .. } => Ok(*value(&mut v.inputs)),
             Home::Output(field) => self.outputs().map(|o| field(&o)),
             Home::Measure(field) => self.measured().map(|m| field(&m)),
-            Home::Method | Home::LiteralFriction => Err(Self::no_value(var, "Real")),
+            Home::Method | Home::LiteralFriction | Home::Preset => Err(Self::no_value(var, "Real")),
         }
     }
 
@@ -124,9 +129,12 @@ impl Model for Screen {
                 self.outputs = None;
                 return Ok(());
             }
-            Home::Calculated(_) | Home::Output(_) | Home::Measure(_) | Home::Method | Home::LiteralFriction => {
-                return Err(Self::no_value(var, "settable Real"))
-            }
+            Home::Calculated(_)
+            | Home::Output(_)
+            | Home::Measure(_)
+            | Home::Method
+            | Home::LiteralFriction
+            | Home::Preset => return Err(Self::no_value(var, "settable Real")),
         }
         self.invalidate();
         Ok(())
@@ -135,6 +143,7 @@ impl Model for Screen {
     fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
         match home(var) {
             Home::Method => Ok(method_code(self.values.settings.method)),
+            Home::Preset => Ok(self.values.preset),
             _ => Err(Self::no_value(var, "Integer")),
         }
     }
@@ -142,6 +151,10 @@ impl Model for Screen {
     fn set_integer(&mut self, var: Var, i: i32) -> Result<(), ScreenError> {
         match home(var) {
             Home::Method => self.values.settings.method = method_of(i)?,
+            Home::Preset => {
+                self.event = Some(presets::apply(i, &mut self.values.params)?);
+                self.values.preset = i;
+            }
             _ => return Err(Self::no_value(var, "Integer")),
         }
         self.invalidate();
@@ -187,6 +200,10 @@ impl Model for Screen {
         }
     }
 
+    fn take_event(&mut self) -> Option<String> {
+        self.event.take()
+    }
+
     fn exit_initialization_mode(&mut self) -> Result<(), ScreenError> {
         self.simulator().map(|_| ())
     }
@@ -221,6 +238,7 @@ impl Model for Screen {
                     w.f64(*rate(&mut v.inputs));
                 }
                 Home::Method => w.u32(method_code(v.settings.method) as u32),
+                Home::Preset => w.u32(v.preset as u32),
                 Home::LiteralFriction => w.bool(v.settings.friction == FrictionLaw::Literal),
                 Home::Calculated(_) | Home::Output(_) | Home::Measure(_) => {}
             }
@@ -250,6 +268,7 @@ impl Model for Screen {
                     *rate(&mut v.inputs) = dx;
                 }
                 Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
+                Home::Preset => v.preset = presets::code(r.u32()?)?,
                 Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),
                 Home::Calculated(_) | Home::Output(_) | Home::Measure(_) => {}
             }
@@ -298,6 +317,20 @@ mod tests {
         assert_eq!(screen.values.params, Params::throw_3_2());
         assert_eq!(screen.values.settings, Settings::default());
         assert_eq!(screen.values.inputs, Inputs::default());
+    }
+
+    /// Setting `preset` sets the parameters it covers, says so once, and reads back.
+    #[test]
+    fn a_preset_sets_parameters_and_says_so() {
+        let mut screen = started();
+        screen.set_integer(Var::preset, 1).unwrap();
+        assert_ne!(screen.values.params, Params::throw_3_2());
+        assert!(screen.take_event().is_some_and(|m| m.contains("paper_fit")));
+        assert!(screen.take_event().is_none());
+        assert_eq!(screen.get_integer(Var::preset).unwrap(), 1);
+        screen.set_integer(Var::preset, 0).unwrap();
+        assert_eq!(screen.values.params, Params::throw_3_2());
+        assert!(screen.set_integer(Var::preset, 2).is_err());
     }
 
     #[test]

@@ -224,6 +224,9 @@ impl<M: Model> Instance<M> {
                 return Err(CallError::NotSettable { name: v.name, state: self.state });
             }
             set(&mut self.model, v, value)?;
+            if let Some(message) = self.model.take_event() {
+                self.event(format_args!("{message}"));
+            }
         }
         Ok(Status::Ok)
     }

@@ -64,6 +64,12 @@ pub trait Model: Sized {
         Err(Unsupported("output derivatives").into())
     }
 
+    /// A message of what the last call did beyond setting its variable, for the `logEvents`
+    /// category (taken: the next call asks afresh).
+    fn take_event(&mut self) -> Option<String> {
+        None
+    }
+
     /// Leaves initialization mode with the parameters set so far.
     fn exit_initialization_mode(&mut self) -> Result<(), Self::Error>;
 
