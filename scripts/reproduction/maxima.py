@@ -231,6 +231,21 @@ def findings(a):
     return out
 
 
+def nearest(a, within=0.25):
+    """Each maximum more than `within` off the paper with the defaults, with the single move of
+    a parameter the paper does not give that brings it nearest to the paper."""
+    out = []
+    for c in CASES:
+        for q in MAXIMA:
+            ref, base = paper_value(*c, q), a["base"][c][q][0]
+            if abs(base / ref - 1.0) <= within:
+                continue
+            best = min(((abs(base * (1.0 + end[c][q]) / ref - 1.0), base * (1.0 + end[c][q]) / ref - 1.0, name, i)
+                        for name, _, rel in a["changes"] if name not in GIVEN for i, end in enumerate(rel)))
+            out.append((c, q, base / ref - 1.0, best[1], best[2], ("low", "high")[best[3]]))
+    return out
+
+
 def fmt_pct(x):
     return f"{100 * x:+.0f} %"
 
@@ -276,6 +291,11 @@ def section(a, timing=None):
         for m, f in CASES:
             cells = [f"{fmt_pct(rel[0][(m, f)][q])} / {fmt_pct(rel[1][(m, f)][q])}" for q in QUANTITIES]
             out.append(f"| {label} | {span} | {m:.0f}/{100 * f:.0f} % | " + " | ".join(cells) + " |")
+    out += ["", "The maxima more than 25 % off the paper with the defaults, and the nearest one move of a parameter "
+            "the paper does not give brings each:", "",
+            "| case | maximum | defaults | nearest | by |", "|---|---|---|---|---|"]
+    for (m, f), q, base, best, name, end in nearest(a):
+        out.append(f"| {m:.0f} kg / {100 * f:.0f} % | {q} | {fmt_pct(base)} | {fmt_pct(best)} | {name} ({end}) |")
     base_growth, rows = alpha_growth(a)
     paper_growth = {m: paper_value(m, 0.3, "alpha_start") / paper_value(m, 0.001, "alpha_start")
                     for m in paper.UNBALANCES}
