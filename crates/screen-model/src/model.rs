@@ -29,6 +29,8 @@ pub struct Model {
     pub eps_f: f64,
     /// Force hysteresis of a held rope: 1e-9 of the suspended weight, N.
     pub eps_rope: f64,
+    /// Moment hysteresis of a held bearing: 1e-9 of the unbalance's static moment `m_n·g·e`, N·m.
+    pub eps_moment: f64,
 }
 
 impl Model {
@@ -49,6 +51,7 @@ impl Model {
             eps_v: 1e-10,
             eps_f: 1e-7 * m_elem * p.g,
             eps_rope: 1e-9 * p.m() * p.g,
+            eps_moment: 1e-9 * p.m_n * p.g * p.e,
         })
     }
 

@@ -3,9 +3,10 @@
 //! Beside the branches of the literal `sgn` laws, a contact can be *stuck* (a plastic
 //! contact at rest holds its penetration with a force between `R²·kc·d` and `kc·d`) and a
 //! friction interface can *stick* (no slip while the force needed stays within `mu·ΣF`):
-//! these are the sliding modes of the literal laws, made states of their own.
+//! these are the sliding modes of the literal laws, made states of their own; so are a held
+//! rope and a held bearing.
 
-pub use crate::laws::{Contact, Friction, Rope};
+pub use crate::laws::{Bearing, Contact, Friction, Rope};
 use crate::state::{COLUMNS, LAYERS};
 
 /// The modes of the whole machine.
@@ -18,8 +19,7 @@ pub struct Modes {
     pub rope: [Rope; 2],
     /// Rope taut (the spring pulls) or slack.
     pub rope_taut: [bool; 2],
-    /// `sgn(phid − alphad)` held by the bearing: −1, 0 (at rest), +1.
-    pub bearing: i8,
+    pub bearing: Bearing,
 }
 
 impl Modes {
@@ -30,12 +30,12 @@ impl Modes {
             friction: [Friction::Stick; LAYERS],
             rope: [Rope::Held; 2],
             rope_taut: [true; 2],
-            bearing: 0,
+            bearing: Bearing::Rest,
         }
     }
 
     /// Marks the switching functions of the modes that forces bound (stuck contacts, sticking
-    /// interfaces, held ropes); the others depend on the motion alone.
+    /// interfaces, held ropes, a held bearing); the others depend on the motion alone.
     pub fn mark_bounded_by_force(&self, mask: &mut [bool; NG]) {
         for j in 0..COLUMNS {
             for c in 0..LAYERS {
@@ -51,6 +51,8 @@ impl Modes {
             let held = self.rope[i] == Rope::Held;
             (mask[g_rope(i, 0)], mask[g_rope(i, 1)]) = (held, held);
         }
+        let held = self.bearing == Bearing::Held;
+        (mask[g_bearing(0)], mask[g_bearing(1)]) = (held, held);
     }
 
     /// Number of bytes of [`Modes::to_bytes`].
@@ -77,7 +79,7 @@ impl Modes {
             out[k] = *t as u8;
             k += 1;
         }
-        out[k] = self.bearing as u8;
+        out[k] = self.bearing as i8 as u8;
         out
     }
 
@@ -128,7 +130,10 @@ impl Modes {
             k += 1;
         }
         modes.bearing = match b[k] as i8 {
-            v @ -1..=1 => v,
+            -1 => Bearing::Negative,
+            0 => Bearing::Rest,
+            1 => Bearing::Positive,
+            2 => Bearing::Held,
             _ => return None,
         };
         Some(modes)
@@ -147,9 +152,12 @@ pub const fn g_friction(c: usize, which: usize) -> usize {
 pub const fn g_rope(i: usize, which: usize) -> usize {
     40 + 3 * i + which
 }
-pub const G_BEARING: usize = 46;
+/// The bearing: `which` 0 ends its mode in the positive sense, 1 in the negative.
+pub const fn g_bearing(which: usize) -> usize {
+    46 + which
+}
 /// Number of switching functions.
-pub const NG: usize = 47;
+pub const NG: usize = 48;
 
 #[cfg(test)]
 mod tests {
@@ -162,7 +170,7 @@ mod tests {
         m.friction[3] = Friction::SlipNegative;
         m.rope[1] = Rope::Unloading;
         m.rope_taut[0] = false;
-        m.bearing = -1;
+        m.bearing = Bearing::Held;
         let b = m.to_bytes();
         assert_eq!(Modes::from_bytes(&b), Some(m));
         let mut bad = b;

@@ -5,7 +5,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::Model;
-use crate::modes::{Modes, Rope, NG};
+use crate::modes::{Bearing, Modes, Rope, NG};
 use crate::rhs::{evaluate, Law};
 use crate::state::*;
 
@@ -41,7 +41,9 @@ pub fn rest_state(m: &Model) -> (State, Modes) {
             None => break,
         }
     }
-    (place(m, &q), Modes::rest())
+    // A bearing with a constant resistance holds the vibrator at rest.
+    let bearing = if m.p.m_r > 0.0 { Bearing::Held } else { Bearing::Rest };
+    (place(m, &q), Modes { bearing, ..Modes::rest() })
 }
 
 /// The machine at rest with the body at `q = (x, y, alpha)`: the unbalance hanging at

@@ -9,9 +9,9 @@ use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 use crate::body::{b_vector, mass_matrix, solve_unpivoted, BodyLoads};
 use crate::feed::{Column, Layers, Lin};
 use crate::laws::contact::EPS_GAP;
-use crate::laws::{bearing, impact_force, rope, rope_tension, sgn, Contact, Friction, Rope};
+use crate::laws::{bearing, impact_force, rope, rope_tension, sgn, Bearing, Contact, Friction, Rope};
 use crate::model::Model;
-use crate::modes::{g_contact, g_friction, g_rope, Modes, G_BEARING, NG};
+use crate::modes::{g_bearing, g_contact, g_friction, g_rope, Modes, NG};
 use crate::ropes;
 use crate::state::*;
 
@@ -77,8 +77,8 @@ impl Motion {
     }
 
     /// Fills the switching functions of the modes that the motion alone bounds (docs/model.md,
-    /// "Switching functions"); those of stuck contacts, sticking interfaces and held ropes are left as
-    /// they are. True if any of those is in force.
+    /// "Switching functions"); those of stuck contacts, sticking interfaces, held ropes and a
+    /// held bearing are left as they are. True if any of those is in force.
     pub fn switching(&self, m: &Model, md: &Modes, g: &mut [f64; NG]) -> bool {
         let (ev, elastic) = (m.eps_v, m.elastic_contacts());
         let mut by_force = false;
@@ -103,7 +103,10 @@ impl Motion {
             }
             g[g_rope(i, 2)] = rope::switching_taut(md.rope_taut[i], m.s0 + self.ropes.f[i], EPS_GAP);
         }
-        g[G_BEARING] = bearing::switching(md.bearing, self.rel, ev);
+        match md.bearing.switching_by_motion(self.rel, ev) {
+            Some((a, b)) => (g[g_bearing(0)], g[g_bearing(1)]) = (a, b),
+            None => by_force = true,
+        }
         by_force
     }
 }
@@ -132,10 +135,12 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         };
     }
     let bearing_branch = match law {
-        Law::Literal => sgn(rel),
-        Law::Modal(md) => f64::from(md.bearing),
+        Law::Literal => Some(sgn(rel)),
+        Law::Modal(md) => md.bearing.branch(),
     };
-    let m_o = bearing::bearing_moment(p.c, p.m_r, phid, bearing_branch);
+    // `c·phid² + M_r`; a held bearing's moment is the constraint's, found with the accelerations.
+    let resistance = bearing::bearing_moment(p.c, p.m_r, phid, 1.0);
+    let mut m_o = resistance * bearing_branch.unwrap_or(0.0);
     let loads = BodyLoads {
         rope: ropes::generalized_force(m, s, rk.delta),
         bearing_moment: m_o,
@@ -208,11 +213,16 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
         a[(r, 2)] += jac * t0.alpha;
         b[r] -= jac * t0.c;
     }
-    let qdd = if held_rope[0] || held_rope[1] {
+    let vibrator = bearing_branch.is_none().then(|| hold_vibrator(&mut a, &mut b));
+    let mut qdd = if held_rope[0] || held_rope[1] {
         solve_with_held_ropes(m, &a, &b, rk, held_rope, &mut s)
     } else {
         solve_unpivoted(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
     };
+    if let Some((row, rhs)) = vibrator {
+        qdd[3] = qdd[2];
+        m_o = rhs - row.dot(&qdd);
+    }
 
     // Derivatives.
     for k in 0..4 {
@@ -259,14 +269,16 @@ pub fn evaluate(m: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut State,
     if let Law::Modal(md) = law {
         if motion.switching(m, md, g) {
             let normal_at = normal.map(|n| n.at(xdd, ydd, alphadd));
-            switching_by_force(m, md, &motion, &forces, &normal_at, &tractions, &s, g);
+            let bearing = (m_o, resistance);
+            switching_by_force(m, md, &motion, &forces, &normal_at, &tractions, &s, bearing, g);
         }
     }
     Forces { qdd, s, bearing_moment: m_o, sieve_normal: forces.iter().map(|c| c[0]).sum() }
 }
 
-/// Fills the switching functions of the stuck contacts, sticking interfaces and held ropes:
-/// their constraint forces stay within the laws' bounds.
+/// Fills the switching functions of the stuck contacts, sticking interfaces, held ropes and a
+/// held bearing: their constraint forces stay within the laws' bounds. `bearing`: the
+/// bearing's moment and its resistance `c·phid² + M_r`.
 #[allow(clippy::too_many_arguments)]
 fn switching_by_force(
     m: &Model,
@@ -276,6 +288,7 @@ fn switching_by_force(
     normal: &[f64; LAYERS],
     tractions: &[f64; LAYERS],
     s: &[f64; 2],
+    bearing: (f64, f64),
     g: &mut [f64; NG],
 ) {
     let p = &m.p;
@@ -300,6 +313,30 @@ fn switching_by_force(
             (g[g_rope(i, 0)], g[g_rope(i, 1)]) = Rope::switching_by_force(s[i], loading, p.psi, m.eps_rope);
         }
     }
+    if md.bearing == Bearing::Held {
+        let (m_o, resistance) = bearing;
+        (g[g_bearing(0)], g[g_bearing(1)]) = Bearing::switching_by_force(m_o, resistance, m.eps_moment);
+    }
+}
+
+/// Holds the vibrator to the body (`phidd = alphadd`) in `a·qdd = b`, whose rows 2 and 3 carry
+/// the bearing's moment with `+` and `−` (here zero): in the coordinates `(x, y, alpha,
+/// phi − alpha)` the moment drops out of the sum of those rows, and the relative acceleration
+/// is zero. Returns the vibrator's row, from which the moment follows,
+/// `M_o = b_3 − a_3·qdd`.
+pub(crate) fn hold_vibrator(a: &mut Matrix4<f64>, b: &mut Vector4<f64>) -> (Vector4<f64>, f64) {
+    let (row, rhs) = (a.row(3).transpose(), b[3]);
+    for c in 0..4 {
+        a[(2, c)] += row[c];
+    }
+    for r in 0..3 {
+        a[(r, 2)] += a[(r, 3)];
+    }
+    a.row_mut(3).fill(0.0);
+    a.column_mut(3).fill(0.0);
+    a[(3, 3)] = 1.0;
+    (b[2], b[3]) = (b[2] + rhs, 0.0);
+    (row, rhs)
 }
 
 /// Solves `A·qdd = b + Σ S_i·n_i` with `n_i·qdd = l_i·delta_i'²` (the elongation's

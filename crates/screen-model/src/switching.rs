@@ -4,15 +4,15 @@
 use nalgebra::{Matrix2, Vector2, Vector4};
 
 use crate::body::mass_matrix;
-use crate::laws::bearing;
 use crate::model::Model;
-use crate::modes::{g_contact, g_friction, g_rope, Contact, Friction, Modes, Rope, G_BEARING, NG};
-use crate::rhs::{evaluate, Forces, Law, Motion};
+use crate::modes::{g_bearing, g_contact, g_friction, g_rope, Bearing, Contact, Friction, Modes, Rope, NG};
+use crate::rhs::{evaluate, hold_vibrator, Forces, Law, Motion};
 use crate::ropes;
 use crate::state::*;
 
 /// Switches every mode whose switching function is not positive; true if any changed.
-/// A contact that becomes stuck or an interface that begins to stick has its relative rate
+/// A contact that becomes stuck, an interface that begins to stick or a bearing that begins to
+/// hold has its relative rate
 /// (below the velocity hysteresis, since its function just crossed) set to exactly zero, so
 /// that the hystereses of the modes it may switch to next start from zero.
 pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG]) -> bool {
@@ -61,20 +61,32 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
     if newly_held {
         hold_ropes(m, y, modes);
     }
-    if hit(G_BEARING) {
-        modes.bearing = bearing::next(modes.bearing, y[PHI + RATE] - y[ALPHA + RATE]);
+    let (a, b) = (hit(g_bearing(0)), hit(g_bearing(1)));
+    if a || b {
+        modes.bearing = modes.bearing.next(a, m.p.m_r > 0.0);
+        if modes.bearing == Bearing::Held {
+            // The vibrator takes the body's rate: the relative speed is held from zero.
+            y[PHI + RATE] = y[ALPHA + RATE];
+        }
         changed = true;
     }
     changed
 }
 
 /// Sets the elongation rates of the held ropes to exactly zero by the smallest change of the
-/// body's kinetic energy, `qd += A⁻¹·N·s`; the feed standing on the sieve goes along.
+/// body's kinetic energy, `qd += A⁻¹·N·s`; the feed standing on the sieve goes along, and the
+/// vibrator of a held bearing.
 fn hold_ropes(m: &Model, y: &mut State, modes: &Modes) {
     let q = [y[X], y[Y], y[ALPHA]];
     let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
     let rk = ropes::kinematics(m, q, qd);
-    let Some(a_inv) = mass_matrix(m, y[PHI].sin_cos()).try_inverse() else { return };
+    // A held bearing takes the vibrator along: its relative speed stays zero.
+    let held_bearing = modes.bearing == Bearing::Held;
+    let mut a = mass_matrix(m, y[PHI].sin_cos());
+    if held_bearing {
+        hold_vibrator(&mut a, &mut Vector4::zeros());
+    }
+    let Some(a_inv) = a.try_inverse() else { return };
     // The held ropes' directions; a rope not held gets a unit row that leaves it alone.
     let mut n = [Vector4::zeros(); 2];
     let mut gram = Matrix2::identity();
@@ -93,7 +105,10 @@ fn hold_ropes(m: &Model, y: &mut State, modes: &Modes) {
         }
     }
     let Some(s) = gram.lu().solve(&fd) else { return };
-    let dqd = a_inv * (n[0] * s[0] + n[1] * s[1]);
+    let mut dqd = a_inv * (n[0] * s[0] + n[1] * s[1]);
+    if held_bearing {
+        dqd[3] = dqd[2];
+    }
     for k in 0..4 {
         y[k + RATE] += dqd[k];
     }
@@ -156,7 +171,7 @@ pub fn modes_from_rates(m: &Model, y: &State, modes: &mut Modes) {
         modes.rope_taut[i] = m.s0 + motion.ropes.f[i] > 0.0;
         modes.rope[i] = modes.rope[i].from_rates(motion.ropes.fd[i], ev);
     }
-    modes.bearing = bearing::from_rates(modes.bearing, motion.rel, ev);
+    modes.bearing = modes.bearing.from_rates(motion.rel, ev);
 }
 
 /// The modes could not be made consistent: they keep switching at one instant.

@@ -9,8 +9,8 @@
 //! input rounds by half a unit; the hand values below lose at most a factor 10 to
 //! cancellation).
 
-use screen_model::laws::{bearing, rope, sgn};
 use screen_model::laws::{bearing_moment, friction_force, impact_branch, impact_force, rope_tension};
+use screen_model::laws::{rope, sgn, Bearing};
 use screen_model::laws::{Contact, Friction, Rope};
 use screen_model::rhs::Motion;
 use screen_model::ropes;
@@ -266,15 +266,25 @@ fn switching_functions_and_transitions_follow_the_table() {
     assert_eq!(rope::switching_taut(true, -0.001, gap), -0.001 + gap);
     assert_eq!(rope::switching_taut(false, 0.001, gap), gap - 0.001);
 
-    // Bearing: ±1 while ±(phi̇ − alphȧ) + eps_v > 0, then 0; at 0 while eps_v − |phi̇ − alphȧ|
-    // > 0, then the sign of the relative speed.
-    assert_eq!(bearing::switching(1, -0.01, ev), -0.01 + ev);
-    assert_eq!(bearing::switching(-1, 0.01, ev), -0.01 + ev);
-    assert_eq!(bearing::next(1, -0.01), 0);
-    assert_eq!(bearing::next(-1, 0.01), 0);
-    assert_eq!(bearing::switching(0, -0.01, ev), ev - 0.01);
-    assert_eq!(bearing::next(0, -0.01), -1);
-    assert_eq!(bearing::next(0, 0.01), 1);
+    // Bearing: ±1 while ±(phi̇ − alphȧ) + eps_v > 0, then held (M_r > 0) or at rest (M_r = 0);
+    // at rest while eps_v ∓ (phi̇ − alphȧ) > 0, then the sign of the relative speed; held while
+    // its moment stays within ±(c·phid² + M_r) + eps_M, then it turns the way the moment pushes.
+    assert_eq!(Bearing::Positive.switching_by_motion(-0.01, ev), Some((-0.01 + ev, f64::MAX)));
+    assert_eq!(Bearing::Negative.switching_by_motion(0.01, ev), Some((-0.01 + ev, f64::MAX)));
+    assert_eq!(Bearing::Positive.next(true, true), Bearing::Held);
+    assert_eq!(Bearing::Negative.next(true, false), Bearing::Rest);
+    assert_eq!(Bearing::Rest.switching_by_motion(-0.01, ev), Some((ev + 0.01, ev - 0.01)));
+    assert_eq!(Bearing::Rest.next(false, true), Bearing::Negative);
+    assert_eq!(Bearing::Rest.next(true, true), Bearing::Positive);
+    assert_eq!(Bearing::Held.switching_by_motion(0.0, ev), None);
+    // Held with a resistance of 0.2 N·m: at 0.15 N·m, 0.2 − 0.15 + 1e-3 and 0.2 + 0.15 + 1e-3.
+    let (up, down) = Bearing::switching_by_force(0.15, 0.2, 1e-3);
+    assert_close("held, forwards", up, 0.051);
+    assert_close("held, backwards", down, 0.351);
+    assert!(Bearing::switching_by_force(0.202, 0.2, 1e-3).0 < 0.0);
+    assert_eq!(Bearing::Held.next(true, true), Bearing::Positive);
+    assert!(Bearing::switching_by_force(-0.202, 0.2, 1e-3).1 < 0.0);
+    assert_eq!(Bearing::Held.next(false, true), Bearing::Negative);
 }
 
 /// The modes a state's rates imply (docs/model.md, "Consistency rounds": a state set from
@@ -294,6 +304,7 @@ fn modes_from_rates_follow_the_rates() {
     assert_eq!(Rope::Held.from_rates(0.5, ev), Rope::Loading);
     assert_eq!(Rope::Held.from_rates(-0.5, ev), Rope::Unloading);
     assert_eq!(Rope::Held.from_rates(-1e-4, ev), Rope::Held);
-    assert_eq!(bearing::from_rates(0, -0.5, ev), -1);
-    assert_eq!(bearing::from_rates(1, 1e-4, ev), 1);
+    assert_eq!(Bearing::Rest.from_rates(-0.5, ev), Bearing::Negative);
+    assert_eq!(Bearing::Positive.from_rates(1e-4, ev), Bearing::Positive);
+    assert_eq!(Bearing::Held.from_rates(1e-4, ev), Bearing::Held);
 }

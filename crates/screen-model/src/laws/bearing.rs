@@ -1,5 +1,18 @@
-//! The bearing's resistance (eq. 2g), its modes (the sign of the relative speed, or at
-//! rest), their switching function and their transitions.
+//! The bearing's resistance (eq. 2g), its modes (the sign of the relative speed, free at
+//! rest, or held), their switching functions and their transitions.
+
+/// Mode of the bearing: the `sgn(phid − alphad)` it holds, or the relative speed held at zero.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(i8)]
+pub enum Bearing {
+    Negative = -1,
+    /// At relative rest without a constant resistance (`M_r = 0`): `M_o = 0`, as `sgn(0) = 0`.
+    Rest = 0,
+    Positive = 1,
+    /// Relative speed held at zero by a constant resistance (`M_r > 0`): the moment is the
+    /// constraint's, within `±(c·phid² + M_r)`. The sliding mode of eq. 2g at standstill.
+    Held = 2,
+}
 
 /// The literal law with a constant part: `M_o = (c·phid² + M_r)·branch`, `branch` the `sgn`
 /// of `phid − alphad`.
@@ -7,30 +20,50 @@ pub fn bearing_moment(c: f64, m_r: f64, phid: f64, branch: f64) -> f64 {
     (c * phid * phid + m_r) * branch
 }
 
-/// The switching function of bearing mode `branch` (−1, 0 at rest, +1) at relative speed `rel`.
-pub fn switching(branch: i8, rel: f64, eps_v: f64) -> f64 {
-    match branch {
-        0 => eps_v - rel.abs(),
-        s => f64::from(s) * rel + eps_v,
+impl Bearing {
+    /// The `sgn` of the relative speed the mode holds; `None` when held (the moment is the
+    /// constraint's, found with the accelerations).
+    pub fn branch(self) -> Option<f64> {
+        match self {
+            Bearing::Negative => Some(-1.0),
+            Bearing::Rest => Some(0.0),
+            Bearing::Positive => Some(1.0),
+            Bearing::Held => None,
+        }
     }
-}
 
-/// The mode after the switching function reached zero: a turning bearing comes to rest, a
-/// bearing at rest turns the way its relative speed goes.
-pub fn next(branch: i8, rel: f64) -> i8 {
-    if branch != 0 {
-        0
-    } else {
-        rel.signum() as i8
+    /// The mode's two switching functions from the relative speed `rel` alone; `None` when
+    /// held (bounded by the moment). Function 0 ends in the positive sense, 1 in the negative.
+    pub fn switching_by_motion(self, rel: f64, eps_v: f64) -> Option<(f64, f64)> {
+        match self {
+            Bearing::Negative => Some((eps_v - rel, f64::MAX)),
+            Bearing::Rest => Some((eps_v - rel, eps_v + rel)),
+            Bearing::Positive => Some((rel + eps_v, f64::MAX)),
+            Bearing::Held => None,
+        }
     }
-}
 
-/// The mode a relative speed implies where it rules the present one out.
-pub fn from_rates(branch: i8, rel: f64, eps_v: f64) -> i8 {
-    if rel.abs() > eps_v {
-        rel.signum() as i8
-    } else {
-        branch
+    /// A held bearing's switching functions: its moment `m_o` stays within `±bound`, the
+    /// resistance `c·phid² + M_r` of eq. 2g.
+    pub fn switching_by_force(m_o: f64, bound: f64, eps: f64) -> (f64, f64) {
+        (bound - m_o + eps, bound + m_o + eps)
+    }
+
+    /// The mode after switching function 0 (`first`) or 1 reached zero: a turning bearing
+    /// comes to rest, held if it has a constant resistance (`can_hold`); a bearing at rest
+    /// turns the way the function says.
+    pub fn next(self, first: bool, can_hold: bool) -> Bearing {
+        match (self, first) {
+            (Bearing::Rest | Bearing::Held, true) => Bearing::Positive,
+            (Bearing::Rest | Bearing::Held, false) => Bearing::Negative,
+            _ if can_hold => Bearing::Held,
+            _ => Bearing::Rest,
+        }
+    }
+
+    /// The mode a relative speed implies where it rules the present one out.
+    pub fn from_rates(self, rel: f64, eps_v: f64) -> Bearing {
+        super::by_rate(self, rel, eps_v, Bearing::Positive, Bearing::Negative)
     }
 }
 
@@ -44,8 +77,25 @@ mod tests {
         assert_eq!(bearing_moment(c, 0.0, -100.0, -1.0), -1.0);
         assert!((bearing_moment(c, m_r, 200.0, 1.0) - (4.0 + m_r)).abs() < 1e-12);
         assert_eq!(bearing_moment(c, m_r, 50.0, 0.0), 0.0);
-        assert!(switching(1, -1e-3, 1e-10) < 0.0 && switching(1, 1e-3, 1e-10) > 0.0);
-        assert_eq!(next(1, -1e-3), 0);
-        assert_eq!(next(0, -1e-3), -1);
+        let ev = 1e-10;
+        assert!(Bearing::Positive.switching_by_motion(-1e-3, ev).unwrap().0 < 0.0);
+        assert!(Bearing::Positive.switching_by_motion(1e-3, ev).unwrap().0 > 0.0);
+        assert_eq!(Bearing::Positive.next(true, false), Bearing::Rest);
+        assert_eq!(Bearing::Positive.next(true, true), Bearing::Held);
+        let (up, down) = Bearing::Rest.switching_by_motion(-1e-3, ev).unwrap();
+        assert!(up > 0.0 && down < 0.0);
+        assert_eq!(Bearing::Rest.next(false, true), Bearing::Negative);
+    }
+
+    #[test]
+    fn a_held_bearing_breaks_away_where_the_moment_needed_exceeds_its_resistance() {
+        let bound = 0.3;
+        let (a, b) = Bearing::switching_by_force(0.29, bound, 0.0);
+        assert!(a > 0.0 && b > 0.0);
+        // Holding needs more resistance than the bearing has: it turns the way it is pushed.
+        assert!(Bearing::switching_by_force(0.31, bound, 0.0).0 < 0.0);
+        assert_eq!(Bearing::Held.next(true, true), Bearing::Positive);
+        assert!(Bearing::switching_by_force(-0.31, bound, 0.0).1 < 0.0);
+        assert_eq!(Bearing::Held.next(false, true), Bearing::Negative);
     }
 }

@@ -56,13 +56,7 @@ impl Friction {
 
     /// The mode a slip velocity implies where it rules the present one out.
     pub fn from_rates(self, slip: f64, eps_v: f64) -> Friction {
-        if slip > eps_v {
-            Friction::SlipPositive
-        } else if slip < -eps_v {
-            Friction::SlipNegative
-        } else {
-            self
-        }
+        super::by_rate(self, slip, eps_v, Friction::SlipPositive, Friction::SlipNegative)
     }
 }
 

@@ -12,10 +12,22 @@ pub mod contact;
 pub mod friction;
 pub mod rope;
 
-pub use bearing::bearing_moment;
+pub use bearing::{bearing_moment, Bearing};
 pub use contact::{impact_branch, impact_force, Contact};
 pub use friction::{friction_force, Friction};
 pub use rope::{rope_branch, rope_tension, Rope};
+
+/// The mode a rate implies where it rules the `present` one out: `positive` above `eps_v`,
+/// `negative` below `−eps_v`; within the hysteresis the present mode stays.
+pub fn by_rate<T>(present: T, rate: f64, eps_v: f64, positive: T, negative: T) -> T {
+    if rate > eps_v {
+        positive
+    } else if rate < -eps_v {
+        negative
+    } else {
+        present
+    }
+}
 
 /// `sgn` with `sgn(0) = 0`, as the paper defines it.
 pub fn sgn(v: f64) -> f64 {

@@ -64,13 +64,7 @@ impl Rope {
 
     /// The branch an elongation rate implies where it rules the present one out.
     pub fn from_rates(self, fd: f64, eps_v: f64) -> Rope {
-        if fd > eps_v {
-            Rope::Loading
-        } else if fd < -eps_v {
-            Rope::Unloading
-        } else {
-            self
-        }
+        super::by_rate(self, fd, eps_v, Rope::Loading, Rope::Unloading)
     }
 }
 
