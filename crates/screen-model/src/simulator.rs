@@ -4,7 +4,7 @@
 use std::fmt;
 
 use crate::integrate::{Dopri5, Failure, Rk4, Stats};
-use crate::measure::running::{Measured, Measures, SAMPLE};
+use crate::measure::running::{Measured, Measures, Running, SAMPLE};
 use crate::model::Model;
 use crate::modes::{Modes, NG};
 use crate::outputs::Outputs;
@@ -111,9 +111,7 @@ pub struct Simulator {
     pub(crate) inputs: Inputs,
     integrator: Integrator,
     scale: State,
-    pub(crate) measures: Box<Measures>,
-    /// The measures before the step in progress, to restore when it fails.
-    saved_measures: Box<Measures>,
+    pub(crate) measures: Running,
 }
 
 impl Simulator {
@@ -132,8 +130,7 @@ impl Simulator {
             inputs: Inputs::default(),
             integrator: Integrator::new(&settings),
             scale: error_scale(),
-            saved_measures: measures.clone(),
-            measures,
+            measures: Running::new(measures),
         };
         if !sim.is_finite() {
             return Err(ModelError::NoRestState);
@@ -145,7 +142,8 @@ impl Simulator {
     pub fn with_settings(&self, settings: Settings) -> Result<Self, ModelError> {
         settings.validate().map_err(ModelError::Param)?;
         let c = Checkpoint { h: settings.max_step.min(1e-4), stats: Stats::default(), ..self.checkpoint() };
-        Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c, self.measures.clone()))
+        let measures = Box::new(*self.measures.committed());
+        Ok(Simulator::rebuild(self.model.clone(), settings, self.inputs, &c, measures))
     }
 
     pub fn params(&self) -> &Params {
@@ -184,7 +182,7 @@ impl Simulator {
     /// The running measures at the last instant of their sampling grid (every
     /// [`SAMPLE`](crate::measure::running::SAMPLE) s).
     pub fn measures(&self) -> Measured {
-        self.measures.read()
+        self.measures.committed().read()
     }
 
     /// Advances by `h` with `inputs` starting at their values and changing at their rates.
@@ -219,7 +217,6 @@ impl Simulator {
             excitation,
             scale: &self.scale,
         };
-        self.saved_measures.clone_from(&self.measures);
         let (t, y, modes, measures) = (&mut self.t, &mut self.y, &mut self.modes, &mut self.measures);
         let result = match &mut self.integrator {
             Integrator::Events(i) => {
@@ -239,11 +236,17 @@ impl Simulator {
                 result
             }
         };
-        result.map_err(|failure| {
-            self.restore(&saved);
-            self.measures.clone_from(&self.saved_measures);
-            StepError::Integration { t: saved.t, failure }
-        })
+        match result {
+            Ok(()) => {
+                self.measures.commit();
+                Ok(())
+            }
+            Err(failure) => {
+                self.restore(&saved);
+                self.measures.roll_back();
+                Err(StepError::Integration { t: saved.t, failure })
+            }
+        }
     }
 
     /// The state and every output are finite.
@@ -307,8 +310,7 @@ impl Simulator {
             inputs,
             integrator: Integrator::new(&settings),
             scale: error_scale(),
-            saved_measures: measures.clone(),
-            measures,
+            measures: Running::new(measures),
         };
         sim.restore(c);
         sim

@@ -99,7 +99,7 @@ impl Simulator {
         for c in [st.rhs_evals, st.steps, st.rejected, st.events, st.locating, st.probes] {
             out.extend_from_slice(&c.to_le_bytes());
         }
-        let mut measures = *self.measures;
+        let mut measures = *self.measures.committed();
         measures.visit(&mut |v| out.extend_from_slice(&v.to_le_bytes()));
         let hash = fnv1a(out);
         out.extend_from_slice(&hash.to_le_bytes());

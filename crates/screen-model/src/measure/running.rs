@@ -2,7 +2,8 @@
 //! integrator's dense output, so that they do not depend on the communication step, and
 //! readable at any instant. They are those of docs/model.md ("Scenarios and how results are
 //! measured") over the last [`WINDOW`] before the last sample, and the maxima of the
-//! deviations from the rest state since the start and since a given time.
+//! deviations from the rest state since the start and since a given time. [`Running`] stages a
+//! step's samples until the step is accepted, so that a failed step leaves them as they were.
 
 use super::revolutions::Revolutions;
 use crate::integrate::Dopri5;
@@ -14,6 +15,9 @@ pub const SAMPLE: f64 = 2.5e-4;
 const WINDOW: u64 = 8000;
 /// The window of the steady measures, s.
 pub const WINDOW_TIME: f64 = WINDOW as f64 * SAMPLE;
+/// Samples a step stages before the measures take them (64 ms); a longer step saves the
+/// measures once and lets them take the staged samples whenever the stage is full.
+const STAGED: usize = 256;
 /// The speed and the feed's position are kept every `TRACK_EVERY` samples (2.5 ms) over the
 /// window, and interpolated linearly in between.
 const TRACK_EVERY: u64 = 10;
@@ -115,11 +119,7 @@ impl Measures {
     /// Takes the samples the accepted step of `integrator` covers, from its dense output over
     /// `[t, t + h]` up to `end`.
     pub fn observe<const NN: usize, const G: usize>(&mut self, integrator: &Dopri5<NN, G>, t: f64, h: f64, end: f64) {
-        // A grid instant a rounding error past the step's end is the end.
-        while self.next_time() <= end + 1e-9 * SAMPLE {
-            let theta = ((self.next_time() - t) / h).clamp(0.0, (end - t) / h);
-            self.take(self.last + 1, Point::from_values(|i| integrator.dense_value(h, theta, i)));
-        }
+        sample_step(integrator, t, h, end, self.last + 1, |k, p| self.take(k, p));
     }
 
     fn take(&mut self, k: u64, p: Point) {
@@ -199,6 +199,107 @@ impl Measures {
     }
 }
 
+/// Samples `k`, `k + 1`, … of the grid that an accepted step of `integrator` covers, from its
+/// dense output over `[t, t + h]` up to `end`, each passed to `take`.
+fn sample_step<const NN: usize, const G: usize>(
+    integrator: &Dopri5<NN, G>,
+    t: f64,
+    h: f64,
+    end: f64,
+    mut k: u64,
+    mut take: impl FnMut(u64, Point),
+) {
+    // A grid instant a rounding error past the step's end is the end.
+    while k as f64 * SAMPLE <= end + 1e-9 * SAMPLE {
+        let theta = ((k as f64 * SAMPLE - t) / h).clamp(0.0, (end - t) / h);
+        take(k, Point::from_values(|i| integrator.dense_value(h, theta, i)));
+        k += 1;
+    }
+}
+
+/// The measures of a simulator, advanced a step at a time: the samples of the step in
+/// progress are staged and taken when it is accepted ([`commit`](Self::commit)); a failed step
+/// drops them ([`roll_back`](Self::roll_back)), so the measures are not copied at every step.
+#[derive(Clone, Debug)]
+pub struct Running {
+    measures: Box<Measures>,
+    staged: Box<[Point; STAGED]>,
+    len: usize,
+    /// The measures before the step, saved only when a long step filled the stage.
+    saved: Box<Measures>,
+    is_saved: bool,
+}
+
+impl Running {
+    pub fn new(measures: Box<Measures>) -> Self {
+        Running {
+            saved: measures.clone(),
+            measures,
+            staged: Box::new([Point::default(); STAGED]),
+            len: 0,
+            is_saved: false,
+        }
+    }
+
+    /// The measures as of the last accepted step.
+    pub fn committed(&self) -> &Measures {
+        &self.measures
+    }
+
+    /// The time of the next sample, s.
+    pub fn next_time(&self) -> f64 {
+        self.next() as f64 * SAMPLE
+    }
+
+    fn next(&self) -> u64 {
+        self.measures.last + 1 + self.len as u64
+    }
+
+    /// Stages the state `y`, which is at [`next_time`](Self::next_time).
+    pub fn push(&mut self, y: &[f64]) {
+        self.stage(Point::of(y));
+    }
+
+    /// Stages the samples an accepted step of `integrator` covers, as [`Measures::observe`].
+    pub fn observe<const NN: usize, const G: usize>(&mut self, integrator: &Dopri5<NN, G>, t: f64, h: f64, end: f64) {
+        sample_step(integrator, t, h, end, self.next(), |_, p| self.stage(p));
+    }
+
+    fn stage(&mut self, p: Point) {
+        if self.len == STAGED {
+            if !self.is_saved {
+                self.saved.clone_from(&self.measures);
+                self.is_saved = true;
+            }
+            self.take_staged();
+        }
+        self.staged[self.len] = p;
+        self.len += 1;
+    }
+
+    fn take_staged(&mut self) {
+        for p in &self.staged[..self.len] {
+            self.measures.take(self.measures.last + 1, *p);
+        }
+        self.len = 0;
+    }
+
+    /// The step is accepted: the measures take its samples.
+    pub fn commit(&mut self) {
+        self.take_staged();
+        self.is_saved = false;
+    }
+
+    /// The step failed: the measures are as they were before it.
+    pub fn roll_back(&mut self) {
+        self.len = 0;
+        if self.is_saved {
+            self.measures.clone_from(&self.saved);
+            self.is_saved = false;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::super::{amplitude_per_revolution, Sample};
@@ -253,6 +354,33 @@ mod tests {
         let r = m.read();
         assert_eq!(r.max[1], 0.01);
         assert_eq!(r.max_since[1], 0.002);
+    }
+
+    /// Staged samples are taken at a commit as if pushed one by one; a rolled-back step, short
+    /// or longer than the stage, leaves the measures as they were.
+    #[test]
+    fn a_failed_step_leaves_the_measures_as_they_were() {
+        let omega = -104.0;
+        let (direct, _) = run(1.3, omega);
+        let mut running = Running::new(Box::new(Measures::new(&state(0.0, omega), 1.0)));
+        let step = |running: &mut Running, samples: usize| {
+            for _ in 0..samples {
+                let y = state(running.next_time(), omega);
+                running.push(&y);
+            }
+        };
+        for (samples, accepted) in [(4000, true), (40, false), (40, true), (1000, false), (1160, true)] {
+            let before = running.committed().read();
+            step(&mut running, samples);
+            if accepted {
+                running.commit();
+            } else {
+                running.roll_back();
+                assert_eq!(running.committed().read(), before, "a failed step of {samples} samples");
+            }
+        }
+        assert_eq!(running.committed().read(), direct.read());
+        assert_eq!(running.next_time(), direct.next_time());
     }
 
     #[test]
