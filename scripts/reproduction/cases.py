@@ -1,8 +1,8 @@
 """The kinds of case the reproduction runs, each a pure function of a JSON-able spec and the FMUs
 (paths, or their bytes on a remote cluster), run on Dask workers by `run_task`. The steady and
 transient cases are co-simulations (`cosim`); a half-turn trial is a constant moment and no drive
-FMU, stepped at FINE_STEP to stop in time. Only the feed's flights (and the column figures'
-traces) are read from samples, taken every FINE_STEP over the steady window."""
+FMU, looked at every STEP (or a spec's "step"). Only the feed's flights (and the column figures'
+traces) are read from samples, taken every cosim.FINE_STEP over the steady window."""
 
 import math
 
@@ -10,9 +10,9 @@ import numpy as np
 
 import master
 import measure
-from reproduction.cosim import FINE_STEP, cosimulate, drive_sense, fmu_file, row_at, screen_parameters, start_values
+from reproduction.cosim import STEP, cosimulate, drive_sense, fmu_file, row_at, screen_parameters, start_values
 
-# the steady window [10, 12] s, sampled every FINE_STEP for the feed's load on the sieve
+# the steady window [10, 12] s, sampled every cosim.FINE_STEP for the feed's load on the sieve
 STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
@@ -100,7 +100,8 @@ def transient_case(spec, fmu):
 def half_turn_trial(fmu, spec, moment, sense):
     """Does a constant moment (of the drive's sense) lift the unbalance over the top within
     10 s? Stops as soon as omega reverses (or the constant resistance M_r holds the rotor):
-    with a constant moment no later swing gets further."""
+    with a constant moment no later swing gets further. Looked at every spec["step"] (default
+    STEP): Table 3's moments are the same at 1 ms (docs/performance.md)."""
     screen_fmu = fmu_file(fmu[0])
     screen = master.Slave(screen_fmu, "screen", start_values(spec, screen_fmu))
     beta = screen_parameters(spec, screen_fmu)["beta"]
@@ -114,7 +115,7 @@ def half_turn_trial(fmu, spec, moment, sense):
 
     def decided(row):
         # once moving, the swing ends when omega falls to (about) zero: reversed, or held by M_r
-        # (then the bearing's stick-slip keeps omega near zero without reversing it)
+        # (then the held bearing keeps omega at zero)
         if over_the_top(row):
             return True
         if sense * row["omega"] > 1e-4:
@@ -124,9 +125,9 @@ def half_turn_trial(fmu, spec, moment, sense):
 
     try:
         # a constant moment couples nothing: the step only sets how often the outcome is looked
-        # at, fine enough to stop before the rotor sticks (a long step into the bearing's stick
-        # can take the FMU minutes)
-        record = master.run(screen, lambda t, omega: sense * moment, 10.0, FINE_STEP, stop_when=decided)
+        # at (a rotor held by M_r stays held, so a late look changes nothing)
+        step = float(spec.get("step", STEP))
+        record = master.run(screen, lambda t, omega: sense * moment, 10.0, step, stop_when=decided)
     finally:
         screen.close()
     return bool(over_the_top({"phi": record.rows[-1][record.names.index("phi")]}))
