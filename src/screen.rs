@@ -5,9 +5,9 @@
 use crate::error::ScreenError;
 use crate::homes::{home, Home};
 use crate::variables::{Var, DESCRIPTION};
-use fmi2_export::{Causality, Description, Model, Reader, Unsupported, Writer};
+use fmi2_export::{Causality, Description, Reader, Slave, Unsupported, Writer};
 use screen_model::measure::running::Measured;
-use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator};
+use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator, SNAPSHOT_LEN};
 
 /// The values of the variables that are not outputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -92,7 +92,7 @@ impl Screen {
     }
 }
 
-impl Model for Screen {
+impl Slave for Screen {
     type Var = Var;
     type Error = ScreenError;
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
@@ -226,9 +226,8 @@ impl Model for Screen {
         }
         w.bool(self.simulator.is_some());
         if let Some(simulator) = &self.simulator {
-            let mut snapshot = Vec::new();
-            simulator.write_snapshot(&mut snapshot);
-            w.bytes(&snapshot);
+            // The FMU state's envelope checks these bytes: the snapshot is its payload alone.
+            simulator.write_snapshot(out);
         }
     }
 
@@ -253,7 +252,7 @@ impl Model for Screen {
                 Home::Output(_) | Home::Measure(_) => {}
             }
         }
-        let snapshot = if r.bool()? { Some(r.bytes()?) } else { None };
+        let snapshot = if r.bool()? { Some(r.take(SNAPSHOT_LEN)?) } else { None };
         r.finish()?;
         // Changes only from here on, the fallible one first: a failure leaves the model as it was.
         match (snapshot, &mut self.simulator) {
@@ -341,9 +340,10 @@ mod tests {
         for n in [0, 8, good.len() - 1] {
             assert!(screen.read_state(&good[..n]).is_err(), "truncated to {n}");
         }
+        // The snapshot's first parameter (m_o) made NaN: a state no simulator can have.
         let mut corrupt = good.clone();
-        let last = corrupt.len() - 1;
-        corrupt[last] ^= 1;
+        let snapshot = corrupt.len() - SNAPSHOT_LEN;
+        corrupt[snapshot..snapshot + 8].copy_from_slice(&f64::NAN.to_le_bytes());
         assert!(matches!(screen.read_state(&corrupt), Err(ScreenError::Snapshot(_))));
         let mut now = Vec::new();
         screen.write_state(&mut now);

@@ -4,31 +4,12 @@
 mod common;
 
 use common::*;
+use fmi2_export::{Function, State};
 use std::ptr;
 
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-}
-
-const ALL: [State; 5] =
-    [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error];
-
-impl State {
-    /// The standard's name, as the FMU's messages use it.
-    fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "instantiated",
-            State::InitializationMode => "initializationMode",
-            State::StepComplete => "stepComplete",
-            State::Terminated => "terminated",
-            State::Error => "error",
-        }
-    }
+/// The states an instance reaches without a panic inside the FMU.
+fn states() -> impl Iterator<Item = State> {
+    State::ALL.into_iter().filter(|s| *s != State::Fatal)
 }
 
 /// A fresh instance brought into `state` by the shortest legal sequence.
@@ -54,59 +35,52 @@ fn reach(fmu: &Fmu, state: State) -> Instance<'_> {
 
 type Call = fn(&Instance) -> Status;
 
-/// The standard's table: the states that allow each function, and the status a valid call
-/// returns there (`ERROR` for the functions this FMU does not provide).
-fn table() -> Vec<(&'static str, &'static [State], Status, Call)> {
-    use State::*;
-    const ANY: &[State] = &[Instantiated, InitializationMode, StepComplete, Terminated, Error];
-    const SETTABLE: &[State] = &[Instantiated, InitializationMode, StepComplete];
-    const GETTABLE: &[State] = &[InitializationMode, StepComplete, Terminated, Error];
-    const STATUS: &[State] = &[StepComplete, Terminated];
+/// Each function with the status a valid call returns in the states its row of the standard's
+/// table (`Function::allowed`) allows (`ERROR` for the functions this FMU does not provide).
+fn table() -> Vec<(Function, Status, Call)> {
     // SAFETY (every closure): a live instance, and arrays of the stated lengths.
     vec![
-        ("fmi2SetDebugLogging", ANY, OK, |i| unsafe { (i.api().fmi2SetDebugLogging)(i.c, 1, 0, ptr::null()) }),
-        ("fmi2SetupExperiment", &[Instantiated], OK, |i| i.setup_experiment(0.0, Some(10.0))),
-        ("fmi2EnterInitializationMode", &[Instantiated], OK, |i| i.enter_initialization_mode()),
-        ("fmi2ExitInitializationMode", &[InitializationMode], OK, |i| i.exit_initialization_mode()),
-        ("fmi2Terminate", &[StepComplete], OK, |i| i.terminate()),
-        ("fmi2Reset", ANY, OK, |i| i.reset()),
-        ("fmi2GetReal", GETTABLE, OK, |i| i.get_real(&i.fmu.outputs()).0),
-        ("fmi2GetInteger", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetInteger)(i.c, ptr::null(), 0, ptr::null_mut()) }),
-        ("fmi2GetBoolean", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetBoolean)(i.c, ptr::null(), 0, ptr::null_mut()) }),
-        ("fmi2GetString", GETTABLE, OK, |i| unsafe { (i.api().fmi2GetString)(i.c, ptr::null(), 0, ptr::null_mut()) }),
-        ("fmi2SetReal", SETTABLE, OK, |i| i.set_real(&[i.fmu.vr(subject(i).input)], &[-1.0])),
-        ("fmi2SetInteger", SETTABLE, OK, |i| i.set_integer(&[], &[])),
-        ("fmi2SetBoolean", SETTABLE, OK, |i| i.set_boolean(&[], &[])),
-        ("fmi2SetString", SETTABLE, OK, |i| unsafe { (i.api().fmi2SetString)(i.c, ptr::null(), 0, ptr::null()) }),
-        ("fmi2GetFMUstate", ANY, OK, |i| i.get_state().0),
-        ("fmi2SetFMUstate", ANY, OK, |i| i.set_state(state_of(i))),
-        ("fmi2FreeFMUstate", ANY, OK, |i| i.free_state(&mut state_of(i))),
-        ("fmi2SerializedFMUstateSize", ANY, OK, |i| unsafe {
+        (Function::SetDebugLogging, OK, |i| unsafe { (i.api().fmi2SetDebugLogging)(i.c, 1, 0, ptr::null()) }),
+        (Function::SetupExperiment, OK, |i| i.setup_experiment(0.0, Some(10.0))),
+        (Function::EnterInitializationMode, OK, |i| i.enter_initialization_mode()),
+        (Function::ExitInitializationMode, OK, |i| i.exit_initialization_mode()),
+        (Function::Terminate, OK, |i| i.terminate()),
+        (Function::Reset, OK, |i| i.reset()),
+        (Function::GetReal, OK, |i| i.get_real(&i.fmu.outputs()).0),
+        (Function::GetInteger, OK, |i| unsafe { (i.api().fmi2GetInteger)(i.c, ptr::null(), 0, ptr::null_mut()) }),
+        (Function::GetBoolean, OK, |i| unsafe { (i.api().fmi2GetBoolean)(i.c, ptr::null(), 0, ptr::null_mut()) }),
+        (Function::GetString, OK, |i| unsafe { (i.api().fmi2GetString)(i.c, ptr::null(), 0, ptr::null_mut()) }),
+        (Function::SetReal, OK, |i| i.set_real(&[i.fmu.vr(subject(i).input)], &[-1.0])),
+        (Function::SetInteger, OK, |i| i.set_integer(&[], &[])),
+        (Function::SetBoolean, OK, |i| i.set_boolean(&[], &[])),
+        (Function::SetString, OK, |i| unsafe { (i.api().fmi2SetString)(i.c, ptr::null(), 0, ptr::null()) }),
+        (Function::GetFmuState, OK, |i| i.get_state().0),
+        (Function::SetFmuState, OK, |i| i.set_state(state_of(i))),
+        (Function::FreeFmuState, OK, |i| i.free_state(&mut state_of(i))),
+        (Function::SerializedFmuStateSize, OK, |i| unsafe {
             (i.api().fmi2SerializedFMUstateSize)(i.c, state_of(i), &mut 0)
         }),
-        ("fmi2SerializeFMUstate", ANY, OK, |i| i.serialize(state_of(i)).0),
-        ("fmi2DeSerializeFMUstate", ANY, OK, |i| i.deserialize(&bytes_of(i)).0),
-        ("fmi2GetDirectionalDerivative", GETTABLE, ERROR, |i| unsafe {
+        (Function::SerializeFmuState, OK, |i| i.serialize(state_of(i)).0),
+        (Function::DeSerializeFmuState, OK, |i| i.deserialize(&bytes_of(i)).0),
+        (Function::GetDirectionalDerivative, ERROR, |i| unsafe {
             (i.api().fmi2GetDirectionalDerivative)(i.c, ptr::null(), 0, ptr::null(), 0, ptr::null(), ptr::null_mut())
         }),
-        ("fmi2SetRealInputDerivatives", SETTABLE, OK, |i| unsafe {
+        (Function::SetRealInputDerivatives, OK, |i| unsafe {
             (i.api().fmi2SetRealInputDerivatives)(i.c, &i.fmu.vr(subject(i).input), 1, &1, &0.5)
         }),
-        ("fmi2GetRealOutputDerivatives", &[StepComplete, Terminated, Error], OK, |i| unsafe {
+        (Function::GetRealOutputDerivatives, OK, |i| unsafe {
             (i.api().fmi2GetRealOutputDerivatives)(i.c, &i.fmu.vr(subject(i).output), 1, &1, &mut 0.0)
         }),
-        ("fmi2DoStep", &[StepComplete], OK, |i| i.do_step(1e-3, 1e-3)),
+        (Function::DoStep, OK, |i| i.do_step(1e-3, 1e-3)),
         // Allowed only in stepInProgress, which a synchronous FMU never enters.
-        ("fmi2CancelStep", &[], ERROR, |i| unsafe { (i.api().fmi2CancelStep)(i.c) }),
-        ("fmi2GetStatus", STATUS, DISCARD, |i| unsafe { (i.api().fmi2GetStatus)(i.c, DO_STEP_STATUS, &mut 0) }),
-        ("fmi2GetRealStatus", STATUS, OK, |i| unsafe {
-            (i.api().fmi2GetRealStatus)(i.c, LAST_SUCCESSFUL_TIME, &mut 0.0)
-        }),
-        ("fmi2GetIntegerStatus", STATUS, DISCARD, |i| unsafe {
+        (Function::CancelStep, ERROR, |i| unsafe { (i.api().fmi2CancelStep)(i.c) }),
+        (Function::GetStatus, DISCARD, |i| unsafe { (i.api().fmi2GetStatus)(i.c, DO_STEP_STATUS, &mut 0) }),
+        (Function::GetRealStatus, OK, |i| unsafe { (i.api().fmi2GetRealStatus)(i.c, LAST_SUCCESSFUL_TIME, &mut 0.0) }),
+        (Function::GetIntegerStatus, DISCARD, |i| unsafe {
             (i.api().fmi2GetIntegerStatus)(i.c, DO_STEP_STATUS, &mut 0)
         }),
-        ("fmi2GetBooleanStatus", STATUS, OK, |i| unsafe { (i.api().fmi2GetBooleanStatus)(i.c, TERMINATED, &mut 0) }),
-        ("fmi2GetStringStatus", STATUS, DISCARD, |i| unsafe {
+        (Function::GetBooleanStatus, OK, |i| unsafe { (i.api().fmi2GetBooleanStatus)(i.c, TERMINATED, &mut 0) }),
+        (Function::GetStringStatus, DISCARD, |i| unsafe {
             (i.api().fmi2GetStringStatus)(i.c, PENDING_STATUS, &mut ptr::null())
         }),
     ]
@@ -136,29 +110,32 @@ fn bytes_of(i: &Instance) -> Vec<u8> {
 fn every_function_in_every_state() {
     for_each_fmu(|fmu, _| {
         let table = table();
+        let functions: Vec<Function> = table.iter().map(|row| row.0).collect();
+        let of_an_instance: Vec<Function> =
+            Function::ALL.into_iter().filter(|f| *f != Function::FreeInstance).collect();
         assert_eq!(
-            table.len(),
-            30,
+            functions, of_an_instance,
             "the 34 functions but fmi2Instantiate, fmi2FreeInstance, fmi2GetVersion, fmi2GetTypesPlatform"
         );
         let mut failures = Vec::new();
-        for (name, allowed, expected, call) in &table {
-            for state in ALL {
+        for (function, expected, call) in &table {
+            let name = function.name();
+            for state in states() {
                 let i = reach(fmu, state);
                 let status = call(&i);
                 let errors = i.errors();
-                if allowed.contains(&state) {
+                if function.allowed().contains(state) {
                     if status != *expected || (*expected != ERROR && !errors.is_empty()) {
-                        failures.push(format!("{name} in {state:?}: status {status}, expected {expected}; {errors:?}"));
+                        failures.push(format!("{name} in {state}: status {status}, expected {expected}; {errors:?}"));
                     }
                     if *expected == ERROR && !errors.iter().any(|e| e.starts_with(name) && e.contains("not provided")) {
-                        failures.push(format!("{name} in {state:?}: no 'not provided' message: {errors:?}"));
+                        failures.push(format!("{name} in {state}: no 'not provided' message: {errors:?}"));
                     }
                 } else {
                     let message = format!("{name}: illegal call sequence: not allowed in state {}", state.name());
                     if status != ERROR || !errors.contains(&message) {
                         failures.push(format!(
-                            "{name} in {state:?}: status {status}, expected an error {message:?}; got {errors:?}"
+                            "{name} in {state}: status {status}, expected an error {message:?}; got {errors:?}"
                         ));
                     }
                 }

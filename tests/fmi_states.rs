@@ -94,7 +94,8 @@ fn bad_bytes_and_bad_handles_are_rejected() {
             (bytes[..10].to_vec(), "truncated"),
             (Vec::new(), "truncated"),
             (flipped, "checksum"),
-            (resealed(bytes.clone(), |b| b[8] = 2), "invalid format version"),
+            // A state of the previous format (version 1, the snapshot sealed on its own).
+            (resealed(bytes.clone(), |b| b[8] = 1), "invalid format version"),
             (resealed(bytes.clone(), |b| b[17] ^= 1), "belongs to another model"),
         ];
         for (bad, expected) in cases {

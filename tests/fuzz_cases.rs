@@ -9,7 +9,7 @@ mod harness;
 
 use harness::fmu::{variables, DISCARD, ERROR, OK};
 use harness::input::SplitMix64;
-use harness::oracle::{State, Tally};
+use harness::oracle::{Function, State, Tally};
 
 fn setting(name: &str, default: u64) -> u64 {
     std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
@@ -36,49 +36,17 @@ fn fuzz(run: impl Fn(&[u8]) -> Result<Tally, String>, length: usize) -> Tally {
     tally
 }
 
-/// The 30 functions of an instance besides fmi2Instantiate and fmi2FreeInstance.
-const FUNCTIONS: [&str; 30] = [
-    "fmi2SetDebugLogging",
-    "fmi2SetupExperiment",
-    "fmi2EnterInitializationMode",
-    "fmi2ExitInitializationMode",
-    "fmi2Terminate",
-    "fmi2Reset",
-    "fmi2GetReal",
-    "fmi2GetInteger",
-    "fmi2GetBoolean",
-    "fmi2GetString",
-    "fmi2SetReal",
-    "fmi2SetInteger",
-    "fmi2SetBoolean",
-    "fmi2SetString",
-    "fmi2GetFMUstate",
-    "fmi2SetFMUstate",
-    "fmi2FreeFMUstate",
-    "fmi2SerializedFMUstateSize",
-    "fmi2SerializeFMUstate",
-    "fmi2DeSerializeFMUstate",
-    "fmi2GetDirectionalDerivative",
-    "fmi2SetRealInputDerivatives",
-    "fmi2GetRealOutputDerivatives",
-    "fmi2DoStep",
-    "fmi2CancelStep",
-    "fmi2GetStatus",
-    "fmi2GetRealStatus",
-    "fmi2GetIntegerStatus",
-    "fmi2GetBooleanStatus",
-    "fmi2GetStringStatus",
-];
-
 #[test]
 fn arbitrary_call_sequences_get_the_standards_statuses() {
     let vars = variables();
     let tally = fuzz(|b| harness::sequence::run(b, &vars), 240);
     println!("{} calls: {:?} by status (OK, Warning, Discard, Error, Fatal)", tally.total(), tally.statuses);
     println!("steps: {} ok, {} failed", tally.outcome("fmi2DoStep", OK), tally.outcome("fmi2DoStep", ERROR));
-    let missing: Vec<String> = FUNCTIONS
-        .iter()
-        .flat_map(|f| State::ALL.iter().map(move |s| (*f, *s)))
+    // Every function of an instance but fmi2FreeInstance, in every state short of fatal.
+    let functions = Function::ALL.into_iter().filter(|f| *f != Function::FreeInstance).map(Function::name);
+    let states = State::ALL.into_iter().filter(|s| *s != State::Fatal);
+    let missing: Vec<String> = functions
+        .flat_map(|f| states.clone().map(move |s| (f, s)))
         .filter(|key| !tally.calls.contains_key(key))
         .map(|(f, s)| format!("{f} in {}", s.name()))
         .collect();

@@ -4,43 +4,12 @@
 use super::fmu::{Message, Status, DISCARD, ERROR, FATAL, OK, WARNING};
 use std::collections::BTreeMap;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
-pub enum State {
-    Instantiated,
-    InitializationMode,
-    StepComplete,
-    Terminated,
-    Error,
-}
+/// The state machine is the export layer's table (`Function::allowed`), the one the FMU runs.
+pub use fmi2_export::{Function, State, States};
 
-impl State {
-    pub const ALL: [State; 5] =
-        [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error];
-
-    /// The standard's name, as the FMU's messages use it.
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "instantiated",
-            State::InitializationMode => "initializationMode",
-            State::StepComplete => "stepComplete",
-            State::Terminated => "terminated",
-            State::Error => "error",
-        }
-    }
-}
-
-use State::{
-    Error as Err_, InitializationMode as Init, Instantiated as Inst, StepComplete as Step, Terminated as Term,
-};
-
-pub const ANY: &[State] = &[Inst, Init, Step, Term, Err_];
-pub const SETTABLE: &[State] = &[Inst, Init, Step];
-pub const GETTABLE: &[State] = &[Init, Step, Term, Err_];
-pub const STATUS: &[State] = &[Step, Term];
-pub const OUTPUT_DERIVATIVES: &[State] = &[Step, Term, Err_];
 /// The states in which a fixed parameter may be set (standard, section 3.2.3, footnote 7 of the
-/// Co-Simulation table); inputs are settable in every state of `SETTABLE`.
-pub const PARAMETER: &[State] = &[Inst, Init];
+/// Co-Simulation table); inputs are settable wherever `fmi2SetReal` is allowed.
+pub const PARAMETER: States = States::of(&[State::Instantiated, State::InitializationMode]);
 
 /// The status a legal call must return.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -81,22 +50,21 @@ impl Tally {
     }
 }
 
-/// Checks one call made in `state`; returns the state after it, or what went wrong.
+/// Checks one call of `function` made in `state`; returns the state after it, or what went wrong.
 ///
 /// An illegal call returns `fmi2Error` with the message "<function>: illegal call sequence: not
 /// allowed in state <state>"; any `fmi2Error` leads to the error state and names the function in
 /// a message; a call that does not fail logs no error; `fmi2Fatal` (a panic inside) never happens.
-#[allow(clippy::too_many_arguments)]
 pub fn check(
     tally: &mut Tally,
-    function: &'static str,
-    allowed: &[State],
+    function: Function,
     expect: Expect,
     state: State,
     status: Status,
     messages: &[Message],
     errors_logged: Option<bool>,
 ) -> Result<State, String> {
+    let (allowed, function) = (function.allowed(), function.name());
     *tally.calls.entry((function, state)).or_default() += 1;
     let at = format!("{function} in state {}", state.name());
     if !(OK..=FATAL).contains(&status) {
@@ -111,7 +79,7 @@ pub fn check(
         return Err(format!("{at}: fmi2Warning, which this FMU never returns: {messages:?}"));
     }
     let errors: Vec<&str> = messages.iter().filter(|m| m.0 == ERROR).map(|m| m.1.as_str()).collect();
-    if !allowed.contains(&state) {
+    if !allowed.contains(state) {
         let expected = format!("{function}: illegal call sequence: not allowed in state {}", state.name());
         if status != ERROR {
             return Err(format!("{at}: an illegal call returned {status}, not fmi2Error"));

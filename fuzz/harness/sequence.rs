@@ -3,7 +3,7 @@
 
 use super::fmu::*;
 use super::input::Input;
-use super::oracle::{check, Expect, State, Tally, ANY, GETTABLE, OUTPUT_DERIVATIVES, PARAMETER, SETTABLE, STATUS};
+use super::oracle::{check, Expect, Function, State, Tally, PARAMETER};
 use std::collections::BTreeMap;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::ptr::{null, null_mut};
@@ -59,16 +59,10 @@ fn status_ptr(p: &mut c_int, null_it: bool) -> *mut c_int {
 
 impl Case<'_> {
     /// Checks a call and moves the known state; returns the status when the call succeeded.
-    fn call(
-        &mut self,
-        function: &'static str,
-        allowed: &[State],
-        expect: Expect,
-        status: Status,
-    ) -> Result<Option<Status>, String> {
+    fn call(&mut self, function: Function, expect: Expect, status: Status) -> Result<Option<Status>, String> {
         let messages = self.i.take_messages();
         let before = self.known.state;
-        let after = check(&mut self.tally, function, allowed, expect, before, status, &messages, self.errors_logged)?;
+        let after = check(&mut self.tally, function, expect, before, status, &messages, self.errors_logged)?;
         self.known.state = after;
         Ok((after == before && status != ERROR).then_some(status))
     }
@@ -124,7 +118,7 @@ impl Case<'_> {
                 // SAFETY: an array of n strings, or NULL.
                 let s = unsafe { f::fmi2SetDebugLogging(c, c_int::from(on), n, p) };
                 let expect = Expect::Is(if mode < 2 { OK } else { ERROR });
-                if self.call("fmi2SetDebugLogging", ANY, expect, s)? == Some(OK)
+                if self.call(Function::SetDebugLogging, expect, s)? == Some(OK)
                     && (mode == 0 || names.contains(&c"logStatusError"))
                 {
                     self.errors_logged = Some(on);
@@ -138,17 +132,14 @@ impl Case<'_> {
                 let s = unsafe {
                     f::fmi2SetupExperiment(c, 0, f64::NAN, start, c_int::from(stop.is_some()), stop.unwrap_or(f64::NAN))
                 };
-                if self
-                    .call("fmi2SetupExperiment", &[State::Instantiated], Expect::Is(if valid { OK } else { ERROR }), s)?
-                    .is_some()
-                {
+                if self.call(Function::SetupExperiment, Expect::Is(if valid { OK } else { ERROR }), s)?.is_some() {
                     (self.known.now, self.known.stop) = (start, stop);
                 }
             }
             2 => {
                 // SAFETY: a live instance.
                 let s = unsafe { f::fmi2EnterInitializationMode(c) };
-                if self.call("fmi2EnterInitializationMode", &[State::Instantiated], Expect::Is(OK), s)?.is_some() {
+                if self.call(Function::EnterInitializationMode, Expect::Is(OK), s)?.is_some() {
                     self.known.state = State::InitializationMode;
                 }
             }
@@ -156,7 +147,7 @@ impl Case<'_> {
                 // SAFETY: a live instance.
                 let s = unsafe { f::fmi2ExitInitializationMode(c) };
                 let expect = if k.perturbed { Expect::OkOrError } else { Expect::Is(OK) };
-                if self.call("fmi2ExitInitializationMode", &[State::InitializationMode], expect, s)?.is_some() {
+                if self.call(Function::ExitInitializationMode, expect, s)?.is_some() {
                     self.known.state = State::StepComplete;
                     self.initial_outputs()?;
                 }
@@ -164,14 +155,14 @@ impl Case<'_> {
             4 => {
                 // SAFETY: a live instance.
                 let s = unsafe { f::fmi2Terminate(c) };
-                if self.call("fmi2Terminate", &[State::StepComplete], Expect::Is(OK), s)?.is_some() {
+                if self.call(Function::Terminate, Expect::Is(OK), s)?.is_some() {
                     self.known.state = State::Terminated;
                 }
             }
             5 => {
                 // SAFETY: a live instance.
                 let s = unsafe { f::fmi2Reset(c) };
-                if self.call("fmi2Reset", ANY, Expect::Is(OK), s)?.is_some() {
+                if self.call(Function::Reset, Expect::Is(OK), s)?.is_some() {
                     self.known = Known::started();
                 }
             }
@@ -184,7 +175,7 @@ impl Case<'_> {
                 // SAFETY: a live instance; the handle is looked up, never followed.
                 let s = unsafe { f::fmi2SetFMUstate(c, h) };
                 let expect = Expect::Is(if recorded.is_some() { OK } else { ERROR });
-                if self.call("fmi2SetFMUstate", ANY, expect, s)?.is_some() {
+                if self.call(Function::SetFmuState, expect, s)?.is_some() {
                     self.known = recorded.expect("a live handle");
                 }
             }
@@ -196,7 +187,7 @@ impl Case<'_> {
                 let p: *mut Handle = if null_arg { null_mut() } else { &mut h };
                 // SAFETY: a pointer to a handle, or NULL.
                 let s = unsafe { f::fmi2FreeFMUstate(c, p) };
-                if self.call("fmi2FreeFMUstate", ANY, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
+                if self.call(Function::FreeFmuState, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
                     if !null_arg && !h.is_null() {
                         return Err(format!("fmi2FreeFMUstate left the handle {h:?}, not NULL"));
                     }
@@ -210,19 +201,19 @@ impl Case<'_> {
             16 if input.bool() => {
                 // SAFETY: no array is read: directional derivatives are not provided.
                 let s = unsafe { f::fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()) };
-                self.call("fmi2GetDirectionalDerivative", GETTABLE, Expect::Is(ERROR), s)?;
+                self.call(Function::GetDirectionalDerivative, Expect::Is(ERROR), s)?;
             }
             16 => {
                 // SAFETY: no array is read: none of its zero elements.
                 let s = unsafe { f::fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()) };
-                self.call("fmi2GetRealOutputDerivatives", OUTPUT_DERIVATIVES, Expect::Is(OK), s)?;
+                self.call(Function::GetRealOutputDerivatives, Expect::Is(OK), s)?;
             }
             17 => self.input_derivative(input)?,
             18..=20 => self.do_step(input, false)?,
             21 => {
                 // SAFETY: a live instance.
                 let s = unsafe { f::fmi2CancelStep(c) };
-                self.call("fmi2CancelStep", &[], Expect::Is(ERROR), s)?;
+                self.call(Function::CancelStep, Expect::Is(ERROR), s)?;
             }
             22 => self.status(input)?,
             _ => self.null_component(input)?,

@@ -1,29 +1,24 @@
 //! Arbitrary bytes for `fmi2DeSerializeFMUstate`: raw, resealed with the format's checksum so
 //! that the parser behind it is reached, and forged from a real state (edits in the model's part
-//! or in the simulator's snapshot, both checksums resealed). Whatever is accepted must restore,
+//! or in the simulator's snapshot at its end, the checksum resealed). Whatever is accepted must restore,
 //! step or fail cleanly, and serialize back to the same bytes.
 
 use super::fmu::*;
 use super::input::Input;
-use super::oracle::{check, Expect, State, Tally, ANY};
+use super::oracle::{check, Expect, Function, State, Tally};
 use std::ffi::c_char;
 use std::ptr::null_mut;
 use std::sync::OnceLock;
 
 const CHECKSUM: usize = 16;
 const MAGIC: &[u8] = b"FMI2STAT";
-const SNAPSHOT_MAGIC: &[u8] = b"SSCR";
+const FORMAT_VERSION: u32 = 2;
 
 /// FNV-1a 128, the checksum of the FMU state format.
 pub fn fnv1a_128(bytes: &[u8]) -> u128 {
     bytes.iter().fold(0x6c62272e07bb014262b821756295c58d, |h, &b| {
         (h ^ u128::from(b)).wrapping_mul(0x0000000001000000000000000000013b)
     })
-}
-
-/// FNV-1a 64, the checksum of the simulator's snapshot inside the model's part.
-fn fnv1a_64(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
 }
 
 fn reseal(body: &mut Vec<u8>) {
@@ -68,10 +63,9 @@ pub fn real_state() -> &'static Real {
         let body = bytes.len() - CHECKSUM;
         let model_at =
             (MAGIC.len()..body).find(|&p| u32_at(&bytes, p) == Some(body - p - 4)).expect("a model part") + 4;
-        let snapshot_at = (model_at..body)
-            .rev()
-            .find(|&p| bytes[p..].starts_with(SNAPSHOT_MAGIC) && u32_at(&bytes, p - 4) == Some(body - p))
-            .expect("a snapshot at the end of the model part");
+        // The simulator's snapshot, of a fixed length, ends the model part.
+        let snapshot_at = body - screen_model::SNAPSHOT_LEN;
+        assert!(snapshot_at > model_at, "a snapshot at the end of the model part");
         Real { bytes, model_at, snapshot_at }
     })
 }
@@ -92,7 +86,7 @@ fn bytes_of(input: &mut Input) -> (Vec<u8>, bool, String) {
         }
         2 => {
             let mut b = MAGIC.to_vec();
-            b.extend_from_slice(&1u32.to_le_bytes());
+            b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
             b.extend_from_slice(&(guid().len() as u32).to_le_bytes());
             b.extend_from_slice(guid().as_bytes());
             b.extend_from_slice(input.rest());
@@ -102,8 +96,7 @@ fn bytes_of(input: &mut Input) -> (Vec<u8>, bool, String) {
         mode => {
             let real = real_state();
             let mut b = real.bytes[..real.bytes.len() - CHECKSUM].to_vec();
-            let (from, to) =
-                if mode == 3 { (real.model_at, real.snapshot_at) } else { (real.snapshot_at, b.len() - 8) };
+            let (from, to) = if mode == 3 { (real.model_at, real.snapshot_at) } else { (real.snapshot_at, b.len()) };
             for _ in 0..input.below(4) {
                 let at = from + usize::from(u16::from_le_bytes([input.byte(), input.byte()])) % (to - from);
                 let value = if input.bool() { input.pick(&SPECIAL).to_le_bytes() } else { [input.byte(); 8] };
@@ -117,11 +110,6 @@ fn bytes_of(input: &mut Input) -> (Vec<u8>, bool, String) {
                     &value[..end - at],
                     f64::from_le_bytes(value)
                 );
-            }
-            if mode == 4 {
-                let hash = fnv1a_64(&b[real.snapshot_at..b.len() - 8]);
-                let at = b.len() - 8;
-                b[at..].copy_from_slice(&hash.to_le_bytes());
             }
             reseal(&mut b);
             (b, true, forged)
@@ -137,8 +125,8 @@ pub fn run(bytes: &[u8]) -> Result<Tally, String> {
     let i = Instance::new("deserialize", guid(), false).ok_or("fmi2Instantiate returned NULL")?;
     let mut tally = Tally::default();
     let mut state = State::Instantiated;
-    let mut checked = |name: &'static str, expect: Expect, s: Status, state: &mut State| -> Result<Status, String> {
-        *state = check(&mut tally, name, ANY, expect, *state, s, &i.take_messages(), Some(true))?;
+    let mut checked = |function: Function, expect: Expect, s: Status, state: &mut State| -> Result<Status, String> {
+        *state = check(&mut tally, function, expect, *state, s, &i.take_messages(), Some(true))?;
         Ok(s)
     };
     if initialized {
@@ -159,9 +147,9 @@ pub fn run(bytes: &[u8]) -> Result<Tally, String> {
         && fnv1a_128(&bytes[..bytes.len() - CHECKSUM]).to_le_bytes() == bytes[bytes.len() - CHECKSUM..]
     {
         // Resealed bytes that happen to form a valid envelope may be accepted.
-        checked("fmi2DeSerializeFMUstate", if envelope_valid { expect } else { Expect::OkOrError }, s, &mut state)?;
+        checked(Function::DeSerializeFmuState, if envelope_valid { expect } else { Expect::OkOrError }, s, &mut state)?;
     } else {
-        checked("fmi2DeSerializeFMUstate", expect, s, &mut state)?;
+        checked(Function::DeSerializeFmuState, expect, s, &mut state)?;
     }
     if s != OK {
         return Ok(tally);
@@ -170,14 +158,14 @@ pub fn run(bytes: &[u8]) -> Result<Tally, String> {
     // SAFETY: an output argument and a buffer of `size` bytes.
     let copy = unsafe {
         checked(
-            "fmi2SerializedFMUstateSize",
+            Function::SerializedFmuStateSize,
             Expect::Is(OK),
             f::fmi2SerializedFMUstateSize(i.c, handle, &mut size),
             &mut state,
         )?;
         let mut copy = vec![0u8; size];
         let s = f::fmi2SerializeFMUstate(i.c, handle, copy.as_mut_ptr().cast(), size);
-        checked("fmi2SerializeFMUstate", Expect::Is(OK), s, &mut state)?;
+        checked(Function::SerializeFmuState, Expect::Is(OK), s, &mut state)?;
         copy
     };
     if copy != bytes {
@@ -186,23 +174,24 @@ pub fn run(bytes: &[u8]) -> Result<Tally, String> {
     // SAFETY: a handle of this instance.
     let s = unsafe { f::fmi2SetFMUstate(i.c, handle) };
     let unchanged = bytes == real_state().bytes;
-    checked("fmi2SetFMUstate", if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)?;
+    checked(Function::SetFmuState, if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)?;
     if s != OK {
         return Ok(tally);
     }
     // The envelope of a real state says stepComplete; what follows must read and step cleanly.
+    state = State::StepComplete;
     let outputs: Vec<u32> = variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
     let mut values = vec![0.0; outputs.len()];
     let mut now = 0.0;
     // SAFETY: arrays of outputs.len() elements and an output argument.
     unsafe {
-        checked("fmi2GetRealStatus", Expect::Is(OK), f::fmi2GetRealStatus(i.c, 2, &mut now), &mut state)?;
+        checked(Function::GetRealStatus, Expect::Is(OK), f::fmi2GetRealStatus(i.c, 2, &mut now), &mut state)?;
     }
     for n in 0..4 {
         // SAFETY: as above.
         let s = unsafe { f::fmi2GetReal(i.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()) };
         let expect = if unchanged { Expect::Is(OK) } else { Expect::OkOrError };
-        if checked("fmi2GetReal", expect, s, &mut state)? == OK {
+        if checked(Function::GetReal, expect, s, &mut state)? == OK {
             if let Some((vr, x)) = outputs.iter().zip(&values).find(|(_, x)| !x.is_finite()) {
                 return Err(format!("after {n} steps from a restored state, output {vr} = {x}; forged: {forged}"));
             }
@@ -212,7 +201,7 @@ pub fn run(bytes: &[u8]) -> Result<Tally, String> {
         }
         // SAFETY: a live instance.
         let s = unsafe { f::fmi2DoStep(i.c, now, 1e-3, 0) };
-        if checked("fmi2DoStep", if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)? == OK {
+        if checked(Function::DoStep, if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)? == OK {
             now += 1e-3;
         }
     }

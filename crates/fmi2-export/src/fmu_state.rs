@@ -12,7 +12,9 @@ use crate::hash::fnv1a_128;
 use crate::state::State;
 
 const MAGIC: &[u8; 8] = b"FMI2STAT";
-const FORMAT_VERSION: u32 = 1;
+/// 2: the model's bytes carry the screen simulator's snapshot without a magic, version or
+/// checksum of its own.
+const FORMAT_VERSION: u32 = 2;
 const CHECKSUM_LEN: usize = 16;
 
 /// What a serialized FMU state holds besides the model's own bytes.

@@ -6,7 +6,7 @@ use crate::clock::Clock;
 use crate::error::CallError;
 use crate::fmu_state::{self, FmuStates};
 use crate::logger::{Category, Logger};
-use crate::model::Model;
+use crate::slave::Slave;
 use crate::state::{Function, State};
 use crate::status::Status;
 use crate::variables::{Causality, Kind, Start, Variable};
@@ -14,7 +14,7 @@ use std::any::Any;
 use std::ffi::{c_int, CStr};
 use std::fmt;
 
-type Error<M> = CallError<<M as Model>::Error>;
+type Error<M> = CallError<<M as Slave>::Error>;
 pub type CallResult<M> = Result<Status, Error<M>>;
 
 /// Why `fmi2Instantiate` returns NULL.
@@ -38,7 +38,7 @@ impl<E: fmt::Display> fmt::Display for InstantiateError<E> {
     }
 }
 
-pub struct Instance<M: Model> {
+pub struct Instance<M: Slave> {
     model: M,
     state: State,
     clock: Clock,
@@ -47,7 +47,7 @@ pub struct Instance<M: Model> {
 }
 
 /// A model with every start value of its modelDescription applied.
-fn started<M: Model>() -> Result<M, M::Error> {
+fn started<M: Slave>() -> Result<M, M::Error> {
     let mut model = M::new();
     for v in M::DESCRIPTION.variables {
         match v.start {
@@ -61,7 +61,7 @@ fn started<M: Model>() -> Result<M, M::Error> {
     Ok(model)
 }
 
-impl<M: Model> Instance<M> {
+impl<M: Slave> Instance<M> {
     /// `fmi2Instantiate` after its pointers were read: `None` (with the reason logged) when
     /// the arguments are not for this model.
     pub fn instantiate(

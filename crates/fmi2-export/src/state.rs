@@ -8,7 +8,7 @@
 use std::fmt;
 
 /// A state of an instance.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum State {
     Instantiated,
     InitializationMode,
@@ -116,6 +116,41 @@ const CONFIGURABLE: States = States::of(&[Instantiated, Init, Step]);
 const INQUIRABLE: States = States::of(&[Init, Step, Terminated, Error]);
 
 impl Function {
+    /// Every function that acts on an instance.
+    pub const ALL: [Function; 31] = [
+        Function::SetDebugLogging,
+        Function::FreeInstance,
+        Function::SetupExperiment,
+        Function::EnterInitializationMode,
+        Function::ExitInitializationMode,
+        Function::Terminate,
+        Function::Reset,
+        Function::GetReal,
+        Function::GetInteger,
+        Function::GetBoolean,
+        Function::GetString,
+        Function::SetReal,
+        Function::SetInteger,
+        Function::SetBoolean,
+        Function::SetString,
+        Function::GetFmuState,
+        Function::SetFmuState,
+        Function::FreeFmuState,
+        Function::SerializedFmuStateSize,
+        Function::SerializeFmuState,
+        Function::DeSerializeFmuState,
+        Function::GetDirectionalDerivative,
+        Function::SetRealInputDerivatives,
+        Function::GetRealOutputDerivatives,
+        Function::DoStep,
+        Function::CancelStep,
+        Function::GetStatus,
+        Function::GetRealStatus,
+        Function::GetIntegerStatus,
+        Function::GetBooleanStatus,
+        Function::GetStringStatus,
+    ];
+
     /// The C name, as it appears in messages.
     pub fn name(self) -> &'static str {
         match self {

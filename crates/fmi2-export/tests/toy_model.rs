@@ -1,5 +1,6 @@
-//! The layer around a toy model (y' = u, panicking on u = 13) through the exported functions
-//! that `export_fmi2!` generates: a panic becomes fmi2Fatal, never an unwind into the caller.
+//! The layer around a toy model (y' = u, panicking on u = 13 in every call that reads it)
+//! through the exported functions that `export_fmi2!` generates: a panic becomes fmi2Fatal with
+//! a message naming the function, never an unwind into the caller.
 
 use fmi2_export::c_types::*;
 use fmi2_export::*;
@@ -75,7 +76,7 @@ struct Toy {
     reached: f64,
 }
 
-impl Model for Toy {
+impl Slave for Toy {
     type Var = Var;
     type Error = ToyError;
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
@@ -98,6 +99,7 @@ impl Model for Toy {
     }
     /// The time reached goes on at one second per second.
     fn get_real_output_derivative(&mut self, _var: Var, _order: i32) -> Result<f64, ToyError> {
+        assert!(self.u != 13.0, "unlucky input");
         Ok(1.0)
     }
     fn exit_initialization_mode(&mut self) -> Result<(), ToyError> {
@@ -110,6 +112,7 @@ impl Model for Toy {
         Ok(())
     }
     fn write_state(&self, out: &mut Vec<u8>) {
+        assert!(self.u != 13.0, "unlucky input");
         Writer(out).f64(self.y);
     }
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), ToyError> {
@@ -146,33 +149,43 @@ unsafe extern "C" fn record(
 #[cfg(not(all(target_arch = "x86_64", target_os = "linux")))]
 compile_error!("the test logger relies on the x86-64 System V calling convention");
 
-#[test]
-fn a_panic_becomes_fatal_and_leaves_only_free() {
-    let log = Log::default();
-    type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, Fmi2String);
-    let callbacks = Fmi2CallbackFunctions {
+type Fixed = unsafe extern "C" fn(*mut c_void, Fmi2String, Fmi2Status, Fmi2String, Fmi2String, Fmi2String);
+
+fn callbacks(log: &Log) -> Fmi2CallbackFunctions {
+    Fmi2CallbackFunctions {
         // SAFETY: see `record`.
         logger: Some(unsafe { std::mem::transmute::<Fixed, Fmi2CallbackLogger>(record) }),
         allocate_memory: None,
         free_memory: None,
         step_finished: None,
-        component_environment: (&log as *const Log).cast_mut().cast(),
-    };
-    // SAFETY: valid strings, callbacks and arrays; the instance is freed at the end.
+        component_environment: (log as *const Log).cast_mut().cast(),
+    }
+}
+
+/// An instance in step mode at t = 0.1.
+///
+/// # Safety
+/// `callbacks` outlives the instance.
+unsafe fn initialized(callbacks: &Fmi2CallbackFunctions) -> Fmi2Component {
+    // SAFETY: valid strings and callbacks.
     unsafe {
-        let c = fmi2::fmi2Instantiate(
-            c"toy".as_ptr(),
-            FMI2_CO_SIMULATION,
-            c"{toy}".as_ptr(),
-            ptr::null(),
-            &callbacks,
-            0,
-            0,
-        );
+        let c =
+            fmi2::fmi2Instantiate(c"toy".as_ptr(), FMI2_CO_SIMULATION, c"{toy}".as_ptr(), ptr::null(), callbacks, 0, 0);
         assert!(!c.is_null());
         assert_eq!(fmi2::fmi2SetupExperiment(c, 0, 0.0, 0.1, 0, 0.0), 0);
         assert_eq!(fmi2::fmi2EnterInitializationMode(c), 0);
         assert_eq!(fmi2::fmi2ExitInitializationMode(c), 0);
+        c
+    }
+}
+
+#[test]
+fn a_panic_becomes_fatal_and_leaves_only_free() {
+    let log = Log::default();
+    let callbacks = callbacks(&log);
+    // SAFETY: valid callbacks and arrays; the instance is freed at the end.
+    unsafe {
+        let c = initialized(&callbacks);
         // The layer keeps time as t0 + n·h: after 1000 steps of 1 ms the model was called at
         // exactly that time, which summing the steps would miss.
         for n in 0..1000 {
@@ -200,4 +213,31 @@ fn a_panic_becomes_fatal_and_leaves_only_free() {
         "logStatusError".into(),
         "fmi2Reset: illegal call sequence: not allowed in state fatal".into()
     )));
+}
+
+/// Functions whose bodies never name the guard: the macro puts each export inside it.
+#[test]
+fn a_panic_in_any_model_call_is_caught_and_logged_with_its_function() {
+    // SAFETY (each): a live instance and arrays of the stated lengths.
+    type Call = fn(Fmi2Component) -> Fmi2Status;
+    let calls: [(&str, Call); 3] = [
+        ("fmi2GetFMUstate", |c| unsafe { fmi2::fmi2GetFMUstate(c, &mut ptr::null_mut()) }),
+        ("fmi2GetRealOutputDerivatives", |c| unsafe { fmi2::fmi2GetRealOutputDerivatives(c, &2, 1, &1, &mut 0.0) }),
+        ("fmi2DoStep", |c| unsafe { fmi2::fmi2DoStep(c, 0.1, 1e-3, 1) }),
+    ];
+    for (name, call) in calls {
+        let log = Log::default();
+        let callbacks = callbacks(&log);
+        // SAFETY: valid callbacks and arrays; the instance is freed before the log.
+        unsafe {
+            let c = initialized(&callbacks);
+            assert_eq!(fmi2::fmi2SetReal(c, &1, 1, &13.0), 0);
+            assert_eq!(call(c), Status::Fatal.code(), "{name}");
+            assert_eq!(fmi2::fmi2DoStep(c, 0.1, 1e-3, 1), Status::Error.code(), "after {name}: fatal");
+            fmi2::fmi2FreeInstance(c);
+        }
+        let expected = (4, "logStatusFatal".to_string(), format!("{name}: internal failure: unlucky input"));
+        let log = log.lock().unwrap();
+        assert!(log.contains(&expected), "{name}: {log:?}");
+    }
 }

@@ -8,7 +8,7 @@ use crate::params::{home, Home, Params};
 use crate::peaks::Peaks;
 use crate::variables::{Var, DESCRIPTION};
 use drives::{Outputs, Sense};
-use fmi2_export::{communication_tolerance, Description, Model, Reader, Unsupported, Writer};
+use fmi2_export::{communication_tolerance, Description, Reader, Slave, Unsupported, Writer};
 
 pub struct Motor {
     params: Params,
@@ -77,7 +77,7 @@ impl Motor {
     }
 }
 
-impl Model for Motor {
+impl Slave for Motor {
     type Var = Var;
     type Error = MotorError;
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;

@@ -1,10 +1,11 @@
-//! A pointer-free, versioned byte form of a simulator, so that a state saved in one process
-//! continues bit-identically in another.
+//! A pointer-free byte form of a simulator, so that a state saved in one process continues
+//! bit-identically in another.
 //!
-//! Layout (little endian): magic `SSCR`, version u32, payload, FNV-1a 64 hash of all before
-//! it. Payload: parameters (24 f64), settings (method u8, friction u8, 4 f64), time, state
-//! (53 f64), modes, inputs (6 f64), proposed step, work counters (6 u64), running measures
-//! (`Measures::VALUES` f64).
+//! Only the payload's layout lives here: the container that carries it (the FMU state) holds
+//! the magic, the format version and the checksum, so a change of this layout bumps that
+//! container's version. Layout (little endian): parameters (24 f64), settings (method u8,
+//! friction u8, 4 f64), time, state (53 f64), modes, inputs (6 f64), proposed step, work
+//! counters (6 u64), running measures (`Measures::VALUES` f64).
 
 use std::fmt;
 
@@ -17,19 +18,14 @@ use crate::settings::{FrictionLaw, Method, Settings};
 use crate::simulator::{Checkpoint, Simulator};
 use crate::state::{Inputs, N};
 
-const MAGIC: &[u8; 4] = b"SSCR";
-const VERSION: u32 = 3;
 /// Length of a snapshot in bytes.
 pub const SNAPSHOT_LEN: usize =
-    4 + 4 + 24 * 8 + 2 + 4 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + Measures::VALUES * 8 + 8;
+    24 * 8 + 2 + 4 * 8 + 8 + N * 8 + Modes::BYTES + 6 * 8 + 8 + 6 * 8 + Measures::VALUES * 8;
 
 /// Why bytes are not a snapshot of this model.
 #[derive(Clone, Debug, PartialEq)]
 pub enum SnapshotError {
     Length { expected: usize, found: usize },
-    NotThisModel,
-    Version { expected: u32, found: u32 },
-    Corrupted,
     Invalid(String),
 }
 
@@ -39,20 +35,11 @@ impl fmt::Display for SnapshotError {
             SnapshotError::Length { expected, found } => {
                 write!(f, "serialized state has {found} bytes, expected {expected}")
             }
-            SnapshotError::NotThisModel => write!(f, "serialized state is not of the SuspendedScreen model"),
-            SnapshotError::Version { expected, found } => {
-                write!(f, "serialized state has format version {found}, expected {expected}")
-            }
-            SnapshotError::Corrupted => write!(f, "serialized state is corrupted (checksum mismatch)"),
             SnapshotError::Invalid(why) => write!(f, "serialized state is invalid: {why}"),
         }
     }
 }
 impl std::error::Error for SnapshotError {}
-
-fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
-}
 
 struct Reader<'a> {
     bytes: &'a [u8],
@@ -75,11 +62,8 @@ impl Reader<'_> {
 }
 
 impl Simulator {
-    /// Appends the snapshot to `out` (which it clears first).
+    /// Appends the snapshot's [`SNAPSHOT_LEN`] bytes to `out`.
     pub fn write_snapshot(&self, out: &mut Vec<u8>) {
-        out.clear();
-        out.extend_from_slice(MAGIC);
-        out.extend_from_slice(&VERSION.to_le_bytes());
         let mut put = |v: f64| out.extend_from_slice(&v.to_le_bytes());
         for (_, v) in self.model.p.named() {
             put(v);
@@ -101,8 +85,6 @@ impl Simulator {
         }
         let mut measures = *self.measures;
         measures.visit(&mut |v| out.extend_from_slice(&v.to_le_bytes()));
-        let hash = fnv1a(out);
-        out.extend_from_slice(&hash.to_le_bytes());
     }
 
     /// Replaces this simulator by the one in `bytes`; on error nothing changes.
@@ -110,18 +92,7 @@ impl Simulator {
         if bytes.len() != SNAPSHOT_LEN {
             return Err(SnapshotError::Length { expected: SNAPSHOT_LEN, found: bytes.len() });
         }
-        if &bytes[..4] != MAGIC {
-            return Err(SnapshotError::NotThisModel);
-        }
-        let version = u32::from_le_bytes([bytes[4], bytes[5], bytes[6], bytes[7]]);
-        if version != VERSION {
-            return Err(SnapshotError::Version { expected: VERSION, found: version });
-        }
-        let (body, hash) = bytes.split_at(SNAPSHOT_LEN - 8);
-        if fnv1a(body).to_le_bytes() != hash {
-            return Err(SnapshotError::Corrupted);
-        }
-        let mut r = Reader { bytes, at: 8 };
+        let mut r = Reader { bytes, at: 0 };
         let mut values = [0.0; 24];
         values.iter_mut().for_each(|v| *v = r.f64());
         let params = Params::from_values(values);

@@ -32,19 +32,19 @@ impl Case<'_> {
             match kind {
                 Kind::Real => {
                     let v = if null_values { null_mut() } else { reals.as_mut_ptr() };
-                    ("fmi2GetReal", f::fmi2GetReal(c, vr_ptr, n, v))
+                    (Function::GetReal, f::fmi2GetReal(c, vr_ptr, n, v))
                 }
                 Kind::Integer => {
                     let v = if null_values { null_mut() } else { ints.as_mut_ptr() };
-                    ("fmi2GetInteger", f::fmi2GetInteger(c, vr_ptr, n, v))
+                    (Function::GetInteger, f::fmi2GetInteger(c, vr_ptr, n, v))
                 }
                 Kind::Boolean => {
                     let v = if null_values { null_mut() } else { ints.as_mut_ptr() };
-                    ("fmi2GetBoolean", f::fmi2GetBoolean(c, vr_ptr, n, v))
+                    (Function::GetBoolean, f::fmi2GetBoolean(c, vr_ptr, n, v))
                 }
                 Kind::String => {
                     let v = if null_values { null_mut() } else { strings.as_mut_ptr() };
-                    ("fmi2GetString", f::fmi2GetString(c, vr_ptr, n, v))
+                    (Function::GetString, f::fmi2GetString(c, vr_ptr, n, v))
                 }
             }
         };
@@ -55,7 +55,7 @@ impl Case<'_> {
             (true, true) => Expect::OkOrError,
             (true, false) => Expect::Is(OK),
         };
-        if self.call(name, GETTABLE, expect, s)? == Some(OK) && mode == 0 {
+        if self.call(name, expect, s)? == Some(OK) && mode == 0 {
             if let Some(x) = reals.iter().find(|x| !x.is_finite()).filter(|_| kind == Kind::Real) {
                 return Err(format!("fmi2GetReal of {vrs:?} in state {} gave {x}", k.state.name()));
             }
@@ -69,7 +69,7 @@ impl Case<'_> {
         let mut values = vec![f64::NAN; outputs.len()];
         // SAFETY: arrays of outputs.len() elements.
         let s = unsafe { f::fmi2GetReal(self.i.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()) };
-        if self.call("fmi2GetReal", GETTABLE, Expect::Is(OK), s)?.is_some() {
+        if self.call(Function::GetReal, Expect::Is(OK), s)?.is_some() {
             if let Some((vr, x)) = outputs.iter().zip(&values).find(|(_, x)| !x.is_finite()) {
                 return Err(format!("fmi2ExitInitializationMode succeeded with output {vr} = {x}"));
             }
@@ -103,7 +103,7 @@ impl Case<'_> {
             5 => {
                 let v = input.pick(&params);
                 let x = (v.start * (1.0 + 0.02 * input.unit())).clamp(v.min, v.max);
-                (v.vr, x, PARAMETER.contains(&state), true, false)
+                (v.vr, x, PARAMETER.contains(state), true, false)
             }
             6 => {
                 // Outside the declared range, or not finite where the range is unbounded.
@@ -117,13 +117,13 @@ impl Case<'_> {
                 // initialization, or else the machine's outputs must stay finite.
                 let v = input.pick(&params);
                 let x = input.pick(&[-v.start - 1.0, 1e-300, 1e300, -1e300]).clamp(v.min, v.max);
-                (v.vr, x, PARAMETER.contains(&state), true, false)
+                (v.vr, x, PARAMETER.contains(state), true, false)
             }
             7 => (input.pick(&outputs).vr, 0.0, false, false, false),
             8 => (self.unknown_vr(), 0.0, false, false, false),
             _ => {
                 let v = input.pick(&params);
-                (v.vr, v.start, PARAMETER.contains(&state), false, false)
+                (v.vr, v.start, PARAMETER.contains(state), false, false)
             }
         };
         // An infinite bound makes the out-of-range choices non-finite: still invalid.
@@ -132,7 +132,7 @@ impl Case<'_> {
         // SAFETY: one reference and one value, or NULL.
         let s = unsafe { f::fmi2SetReal(self.i.c, &vr, 1, p) };
         let expect = Expect::Is(if valid && !null_value { OK } else { ERROR });
-        if self.call("fmi2SetReal", SETTABLE, expect, s)?.is_some() {
+        if self.call(Function::SetReal, expect, s)?.is_some() {
             self.known.perturbed |= perturbs;
             self.known.wild |= wild;
         }
@@ -153,16 +153,16 @@ impl Case<'_> {
                 (v.vr, value, in_range)
             }
         };
-        let ok = in_range && PARAMETER.contains(&state);
+        let ok = in_range && PARAMETER.contains(state);
         let (name, s) = match kind {
             // SAFETY: one reference and one value.
-            Kind::Integer => ("fmi2SetInteger", unsafe { f::fmi2SetInteger(self.i.c, &vr, 1, &value) }),
+            Kind::Integer => (Function::SetInteger, unsafe { f::fmi2SetInteger(self.i.c, &vr, 1, &value) }),
             // SAFETY: as above.
-            Kind::Boolean => ("fmi2SetBoolean", unsafe { f::fmi2SetBoolean(self.i.c, &vr, 1, &value) }),
+            Kind::Boolean => (Function::SetBoolean, unsafe { f::fmi2SetBoolean(self.i.c, &vr, 1, &value) }),
             // SAFETY: one reference and one string.
-            _ => ("fmi2SetString", unsafe { f::fmi2SetString(self.i.c, &vr, 1, &c"text".as_ptr()) }),
+            _ => (Function::SetString, unsafe { f::fmi2SetString(self.i.c, &vr, 1, &c"text".as_ptr()) }),
         };
-        if self.call(name, SETTABLE, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
+        if self.call(name, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
             self.known.perturbed = true;
         }
         Ok(())
@@ -177,7 +177,7 @@ impl Case<'_> {
         // SAFETY: a pointer to a handle, or NULL; the handle is looked up, never followed.
         let s = unsafe { f::fmi2GetFMUstate(self.i.c, p) };
         let recorded_now = self.known;
-        if self.call("fmi2GetFMUstate", ANY, Expect::Is(if null_arg { ERROR } else { OK }), s)?.is_some() {
+        if self.call(Function::GetFmuState, Expect::Is(if null_arg { ERROR } else { OK }), s)?.is_some() {
             if recorded.is_some() && h != given {
                 return Err(format!("fmi2GetFMUstate did not overwrite the live state {given:?}: gave {h:?}"));
             }
@@ -196,7 +196,7 @@ impl Case<'_> {
         // SAFETY: an output argument; the handle is looked up, never followed.
         let s = unsafe { f::fmi2SerializedFMUstateSize(self.i.c, h, &mut size) };
         let expect = Expect::Is(if recorded.is_some() { OK } else { ERROR });
-        if self.call("fmi2SerializedFMUstateSize", ANY, expect, s)?.is_none() || recorded.is_none() {
+        if self.call(Function::SerializedFmuStateSize, expect, s)?.is_none() || recorded.is_none() {
             return Ok(());
         }
         let (given, null_buffer) = match input.below(8) {
@@ -210,7 +210,7 @@ impl Case<'_> {
         // SAFETY: a buffer of `given` bytes, or NULL.
         let s = unsafe { f::fmi2SerializeFMUstate(self.i.c, h, p, given) };
         let ok = given == size && !null_buffer;
-        if self.call("fmi2SerializeFMUstate", ANY, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
+        if self.call(Function::SerializeFmuState, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
             self.serialized.push((buffer, recorded.expect("a live handle")));
         }
         Ok(())
@@ -246,7 +246,7 @@ impl Case<'_> {
         // SAFETY: `bytes.len()` bytes or NULL, and an output argument.
         let s = unsafe { f::fmi2DeSerializeFMUstate(self.i.c, p, bytes.len(), &mut h) };
         let expect = Expect::Is(if recorded.is_some() { OK } else { ERROR });
-        if self.call("fmi2DeSerializeFMUstate", ANY, expect, s)?.is_some() {
+        if self.call(Function::DeSerializeFmuState, expect, s)?.is_some() {
             if h.is_null() {
                 return Err("fmi2DeSerializeFMUstate returned fmi2OK and a NULL state".into());
             }
@@ -266,7 +266,7 @@ impl Case<'_> {
         // SAFETY: one reference, order and value.
         let s = unsafe { f::fmi2SetRealInputDerivatives(self.i.c, &vr, 1, &order, &rate) };
         let ok = is_input && order == 1 && rate.is_finite();
-        if self.call("fmi2SetRealInputDerivatives", SETTABLE, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
+        if self.call(Function::SetRealInputDerivatives, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
             self.known.wild |= rate != 0.0;
         }
         Ok(())
@@ -303,7 +303,7 @@ impl Case<'_> {
         };
         // SAFETY: a live instance.
         let s = unsafe { f::fmi2DoStep(self.i.c, t, h, c_int::from(input.bool())) };
-        if self.call("fmi2DoStep", &[State::StepComplete], expect, s)?.is_some() {
+        if self.call(Function::DoStep, expect, s)?.is_some() {
             self.known.now = end;
             self.simulated += h;
         }
@@ -323,11 +323,11 @@ impl Case<'_> {
         // SAFETY: output arguments, or NULL.
         let (name, s, answered) = unsafe {
             match which {
-                0 => ("fmi2GetStatus", f::fmi2GetStatus(c, kind, pi), false),
-                1 => ("fmi2GetIntegerStatus", f::fmi2GetIntegerStatus(c, kind, pi), false),
-                2 => ("fmi2GetStringStatus", f::fmi2GetStringStatus(c, kind, ps), false),
-                3 => ("fmi2GetRealStatus", f::fmi2GetRealStatus(c, kind, pr), kind == 2),
-                _ => ("fmi2GetBooleanStatus", f::fmi2GetBooleanStatus(c, kind, pi), kind == 3),
+                0 => (Function::GetStatus, f::fmi2GetStatus(c, kind, pi), false),
+                1 => (Function::GetIntegerStatus, f::fmi2GetIntegerStatus(c, kind, pi), false),
+                2 => (Function::GetStringStatus, f::fmi2GetStringStatus(c, kind, ps), false),
+                3 => (Function::GetRealStatus, f::fmi2GetRealStatus(c, kind, pr), kind == 2),
+                _ => (Function::GetBooleanStatus, f::fmi2GetBooleanStatus(c, kind, pi), kind == 3),
             }
         };
         let expect = Expect::Is(if null_out {
@@ -338,7 +338,7 @@ impl Case<'_> {
             DISCARD
         });
         let now = self.known.now;
-        if self.call(name, STATUS, expect, s)? == Some(OK) {
+        if self.call(name, expect, s)? == Some(OK) {
             if which == 3 && (real - now).abs() > 1e-9 * now.abs().max(1.0) {
                 return Err(format!("fmi2GetRealStatus(fmi2LastSuccessfulTime) = {real}, expected {now}"));
             }

@@ -4,7 +4,7 @@ use crate::variables::Description;
 use std::ffi::CStr;
 use std::fmt;
 
-/// A request the model does not serve: a default of [`Model`] that a model may override.
+/// A request the model does not serve: a default of [`Slave`] that a model may override.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Unsupported(pub &'static str);
 
@@ -14,12 +14,12 @@ impl fmt::Display for Unsupported {
     }
 }
 
-/// A model behind the FMI 2.0 Co-Simulation interface.
+/// A model behind the FMI 2.0 Co-Simulation interface: a slave, in the standard's word.
 ///
 /// The layer has checked every call before it reaches the model: the state allows it, the value
 /// reference exists and has the method's type, the variable may be set in this state, a Real is
 /// finite and inside its declared range. A model only maps variables to its fields and steps.
-pub trait Model: Sized {
+pub trait Slave: Sized {
     /// The generated enum with one variant per variable of the modelDescription.
     type Var: Copy + 'static;
     type Error: fmt::Display + From<Unsupported>;
