@@ -2,20 +2,18 @@
 #![allow(non_snake_case)]
 #![doc = include_str!("../README.md")]
 
-mod drive;
 mod error;
+mod homes;
 mod motor;
-mod params;
-mod peaks;
 
 /// The table generated from the modelDescription by `build.rs`.
 pub mod variables {
     include!(concat!(env!("OUT_DIR"), "/variables.rs"));
 }
 
-pub use drive::{Drive, DriveModel};
+/// The parameters behind the FMU's variables (`drives::DriveParams`).
+pub use drives::DriveParams as Params;
 pub use error::MotorError;
 pub use motor::Motor;
-pub use params::Params;
 
 fmi2_export::export_fmi2!(Motor);

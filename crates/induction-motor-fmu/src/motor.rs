@@ -2,16 +2,14 @@
 //! from the parameters when initialization ends (or earlier, when an output is read during
 //! initialization).
 
-use crate::drive::{Drive, DriveModel, MAX_FLUXES};
 use crate::error::MotorError;
-use crate::params::{home, Home, Params};
-use crate::peaks::Peaks;
+use crate::homes::{home, Home};
 use crate::variables::{Var, DESCRIPTION};
-use drives::{Outputs, Sense};
+use drives::{Drive, DriveModel, DriveParams, Outputs, Peaks, Sense, MAX_FLUXES};
 use fmi2_export::{communication_tolerance, Description, Reader, Slave, Unsupported, Writer};
 
 pub struct Motor {
-    params: Params,
+    params: DriveParams,
     /// `omega`: shaft speed as set, rad/s.
     omega: f64,
     /// `d omega/dt` over the next step as set by `fmi2SetRealInputDerivatives`, rad/s².
@@ -37,7 +35,7 @@ fn sense_of(code: i32) -> Option<Sense> {
 }
 
 /// The parameter values as Integers, or `None` for a variable that is not one.
-fn integer(p: &Params, var: Var) -> Option<i32> {
+fn integer(p: &DriveParams, var: Var) -> Option<i32> {
     match home(var) {
         Home::Model => Some(p.model.code()),
         Home::Sense => Some(sense_code(p.sense)),
@@ -49,7 +47,7 @@ fn integer(p: &Params, var: Var) -> Option<i32> {
     }
 }
 
-fn set_integer(p: &mut Params, var: Var, value: i32) -> Result<(), MotorError> {
+fn set_integer(p: &mut DriveParams, var: Var, value: i32) -> Result<(), MotorError> {
     let bad = MotorError::Code { var, value };
     match home(var) {
         Home::Model => p.model = DriveModel::of(value).ok_or(bad)?,
@@ -83,7 +81,14 @@ impl Slave for Motor {
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
     fn new() -> Self {
-        Motor { params: Params::default(), omega: 0.0, omega_rate: 0.0, t: 0.0, drive: None, peaks: Peaks::default() }
+        Motor {
+            params: DriveParams::default(),
+            omega: 0.0,
+            omega_rate: 0.0,
+            t: 0.0,
+            drive: None,
+            peaks: Peaks::default(),
+        }
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, MotorError> {
@@ -178,7 +183,7 @@ impl Slave for Motor {
     }
 
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), MotorError> {
-        let mut p = Params::default();
+        let mut p = DriveParams::default();
         let mut r = Reader::new(bytes);
         for variable in DESCRIPTION.variables {
             match home(variable.var) {
@@ -232,8 +237,8 @@ mod tests {
 
     #[test]
     fn start_values_are_the_drive_crates_defaults() {
-        assert_eq!(started().params, Params::default());
-        let p = Params::default();
+        assert_eq!(started().params, DriveParams::default());
+        let p = DriveParams::default();
         assert_eq!(p.kloss_law(), drives::Kloss::default(), "docs/model.md's Kloss law, braking at the default U_dc");
         assert_eq!(p.supply(), drives::Mains::default());
         assert_eq!(p.machine, drives::Machine::default());

@@ -1,43 +1,14 @@
-//! The drive the parameters select, built when initialization ends: the Kloss law (no state),
+//! The drive the parameters select ([`DriveParams`]): the Kloss law (no state),
 //! the single-cage dq machine (four flux linkages) or the double-cage one (six), all under the
 //! same supply program.
 
-use crate::params::Params;
-use drives::{DoubleCageMotor, InductionMotor, Kloss, Outputs, ParamError, Phase, Program, Start};
+use crate::drive_params::{DriveModel, DriveParams};
+use crate::{DoubleCageMotor, InductionMotor, Kloss, Outputs, ParamError, Phase, Program, Start};
 
 /// The most flux linkages a drive has (the double cage's six).
 pub const MAX_FLUXES: usize = 6;
 
-/// The `drive_model` codes of the modelDescription.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum DriveModel {
-    /// The static Kloss characteristic (code 1).
-    Kloss,
-    /// The fifth-order dq induction machine with a single cage (code 2).
-    Dq,
-    /// The dq induction machine with a double-cage rotor (code 3, the default).
-    DoubleCage,
-}
-
-impl DriveModel {
-    pub fn code(self) -> i32 {
-        match self {
-            DriveModel::Kloss => 1,
-            DriveModel::Dq => 2,
-            DriveModel::DoubleCage => 3,
-        }
-    }
-
-    pub fn of(code: i32) -> Option<Self> {
-        match code {
-            1 => Some(DriveModel::Kloss),
-            2 => Some(DriveModel::Dq),
-            3 => Some(DriveModel::DoubleCage),
-            _ => None,
-        }
-    }
-}
-
+/// The selected drive, built from its parameters.
 pub enum Drive {
     Kloss { law: Kloss, program: Program },
     Dq(InductionMotor),
@@ -47,7 +18,7 @@ pub enum Drive {
 impl Drive {
     /// The selected drive after checking every parameter it uses (the single cage's machine
     /// constants too for the Kloss law: its braking comes from them).
-    pub fn new(p: &Params) -> Result<Drive, ParamError> {
+    pub fn new(p: &DriveParams) -> Result<Drive, ParamError> {
         let program = p.program();
         match p.model {
             DriveModel::Kloss => {

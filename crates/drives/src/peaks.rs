@@ -2,7 +2,7 @@
 //! (the step is cut there), so that they do not depend on the communication step.
 
 use crate::drive::Drive;
-use drives::Outputs;
+use crate::Outputs;
 
 /// The sampling grid: every `SAMPLE` s from `t = 0` (80 samples a period of the 50 Hz supply).
 pub const SAMPLE: f64 = 2.5e-4;
@@ -48,7 +48,7 @@ impl Peaks {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::params::Params;
+    use crate::DriveParams;
 
     /// A direct-on-line start with the speed running up linearly, rad/s.
     fn omega(t: f64) -> f64 {
@@ -56,7 +56,7 @@ mod tests {
     }
 
     fn peaks_at_step(h: f64) -> Peaks {
-        let mut drive = Drive::new(&Params::default()).unwrap();
+        let mut drive = Drive::new(&DriveParams::default()).unwrap();
         let mut peaks = Peaks::default();
         for k in 0..(0.3 / h).round() as usize {
             let t = k as f64 * h;
@@ -68,7 +68,7 @@ mod tests {
     #[test]
     fn peaks_do_not_depend_on_the_communication_step() {
         // The reference: the drive stepped every 0.5 ms and sampled at each step.
-        let (mut drive, h) = (Drive::new(&Params::default()).unwrap(), 5e-4f64);
+        let (mut drive, h) = (Drive::new(&DriveParams::default()).unwrap(), 5e-4f64);
         let mut reference = Peaks::default();
         for k in 0..(0.3 / h).round() as usize {
             let t = k as f64 * h;
