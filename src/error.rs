@@ -1,7 +1,7 @@
 //! Why the model refused a request; the export layer logs the message with the function.
 
 use crate::variables::Var;
-use fmi2_export::{ReadError, Unsupported};
+use fmi2_export::{HomeError, ReadError, Unsupported};
 use screen_model::{ModelError, SnapshotError, StepError};
 use std::fmt;
 
@@ -13,21 +13,10 @@ pub enum ScreenError {
     Snapshot(SnapshotError),
     FmuState(ReadError),
     Unsupported(Unsupported),
-    /// An `integrator` value that names no method.
-    Integrator(i32),
-    /// A variable asked for through a function of another type.
-    NoSuchValue {
-        var: Var,
-        kind: &'static str,
-    },
+    /// A request the home table refuses (a wrong type, a code, a forged input).
+    Home(HomeError<Var>),
     /// A step without a simulator: the instance was never initialized.
     NotInitialized,
-    /// An FMU state whose input value or rate is not finite or outside the input's range.
-    InputOutOfRange {
-        var: Var,
-        value: f64,
-        rate: f64,
-    },
 }
 
 impl fmt::Display for ScreenError {
@@ -38,12 +27,8 @@ impl fmt::Display for ScreenError {
             ScreenError::Snapshot(e) => e.fmt(f),
             ScreenError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
             ScreenError::Unsupported(e) => e.fmt(f),
-            ScreenError::Integrator(i) => write!(f, "integrator = {i} names no method (1: events, 2: rk4)"),
-            ScreenError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
+            ScreenError::Home(e) => e.fmt(f),
             ScreenError::NotInitialized => f.write_str("the model was not initialized"),
-            ScreenError::InputOutOfRange { var, value, rate } => {
-                write!(f, "the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")
-            }
         }
     }
 }
@@ -60,4 +45,5 @@ macro_rules! from {
     )*};
 }
 
-from!(ModelError => Model, StepError => Step, SnapshotError => Snapshot, ReadError => FmuState, Unsupported => Unsupported);
+from!(ModelError => Model, StepError => Step, SnapshotError => Snapshot, ReadError => FmuState, Unsupported => Unsupported,
+    HomeError<Var> => Home);

@@ -1,117 +1,157 @@
 //! Where each variable of the modelDescription lives in the model. The match is exhaustive:
 //! a variable added to the XML without a home here does not compile.
 
-use crate::variables::Var;
+use crate::variables::{Var, DESCRIPTION};
+use fmi2_export::{Description, Home, Table};
 use screen_model::measure::running::Measured;
-use screen_model::{Inputs, Outputs, Params, Settings};
+use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings};
 
-pub enum Home {
-    Param(fn(&mut Params) -> &mut f64),
-    Setting(fn(&mut Settings) -> &mut f64),
-    /// An input and its first time derivative.
-    Input {
-        value: fn(&mut Inputs) -> &mut f64,
-        rate: fn(&mut Inputs) -> &mut f64,
-    },
+/// The values of the variables that are not outputs.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Values {
+    pub params: Params,
+    pub settings: Settings,
+    pub inputs: Inputs,
+}
+
+/// What the outputs are computed from.
+#[derive(Clone, Copy)]
+pub enum Source {
+    /// An output of the simulator's current state.
     Output(fn(&Outputs) -> f64),
     /// A running measure (step-independent, sampled inside the simulator).
     Measure(fn(&Measured) -> f64),
-    /// `Settings::method`, an Integer enumeration.
-    Method,
-    /// `Settings::friction`, a Boolean.
-    LiteralFriction,
 }
 
-pub fn home(var: Var) -> Home {
-    use Home::*;
-    match var {
-        Var::M => Input { value: |u| &mut u.m, rate: |u| &mut u.m_rate },
-        Var::Q_x => Input { value: |u| &mut u.q_x, rate: |u| &mut u.q_x_rate },
-        Var::Q_y => Input { value: |u| &mut u.q_y, rate: |u| &mut u.q_y_rate },
-        Var::x => Output(|o| o.x),
-        Var::y => Output(|o| o.y),
-        Var::alpha => Output(|o| o.alpha),
-        Var::phi => Output(|o| o.phi),
-        Var::omega => Output(|o| o.omega),
-        Var::x_dot => Output(|o| o.x_dot),
-        Var::y_dot => Output(|o| o.y_dot),
-        Var::alpha_dot => Output(|o| o.alpha_dot),
-        Var::S1 => Output(|o| o.s1),
-        Var::S2 => Output(|o| o.s2),
-        Var::P => Output(|o| o.bearing_load),
-        Var::F_sieve => Output(|o| o.sieve_force),
-        Var::v_transport => Output(|o| o.transport_velocity),
-        Var::x_layer1 => Output(|o| o.layer_x[0]),
-        Var::x_layer2 => Output(|o| o.layer_x[1]),
-        Var::x_layer3 => Output(|o| o.layer_x[2]),
-        Var::x_layer4 => Output(|o| o.layer_x[3]),
-        Var::E_mech => Output(|o| o.energy),
-        Var::W_drive => Output(|o| o.drive_work),
-        Var::D_bearing => Output(|o| o.bearing_loss),
-        Var::D_rope => Output(|o| o.rope_loss),
-        Var::D_impact => Output(|o| o.impact_loss),
-        Var::D_friction => Output(|o| o.friction_loss),
-        Var::y_11 => Output(|o| o.feed_y[0][0]),
-        Var::y_12 => Output(|o| o.feed_y[0][1]),
-        Var::y_13 => Output(|o| o.feed_y[0][2]),
-        Var::y_14 => Output(|o| o.feed_y[0][3]),
-        Var::y_21 => Output(|o| o.feed_y[1][0]),
-        Var::y_22 => Output(|o| o.feed_y[1][1]),
-        Var::y_23 => Output(|o| o.feed_y[1][2]),
-        Var::y_24 => Output(|o| o.feed_y[1][3]),
-        Var::y_31 => Output(|o| o.feed_y[2][0]),
-        Var::y_32 => Output(|o| o.feed_y[2][1]),
-        Var::y_33 => Output(|o| o.feed_y[2][2]),
-        Var::y_34 => Output(|o| o.feed_y[2][3]),
-        Var::y_41 => Output(|o| o.feed_y[3][0]),
-        Var::y_42 => Output(|o| o.feed_y[3][1]),
-        Var::y_43 => Output(|o| o.feed_y[3][2]),
-        Var::y_44 => Output(|o| o.feed_y[3][3]),
-        Var::y_sieve1 => Output(|o| o.sieve_y[0]),
-        Var::y_sieve2 => Output(|o| o.sieve_y[1]),
-        Var::y_sieve3 => Output(|o| o.sieve_y[2]),
-        Var::y_sieve4 => Output(|o| o.sieve_y[3]),
-        Var::m_o => Param(|p| &mut p.m_o),
-        Var::J_co => Param(|p| &mut p.j_co),
-        Var::m_n => Param(|p| &mut p.m_n),
-        Var::e => Param(|p| &mut p.e),
-        Var::J_cn => Param(|p| &mut p.j_cn),
-        Var::H_o => Param(|p| &mut p.h_o),
-        Var::h => Param(|p| &mut p.h),
-        Var::a => Param(|p| &mut p.a),
-        Var::k => Param(|p| &mut p.k),
-        Var::l1 => Param(|p| &mut p.l1),
-        Var::l2 => Param(|p| &mut p.l2),
-        Var::beta => Param(|p| &mut p.beta),
-        Var::psi => Param(|p| &mut p.psi),
-        Var::c => Param(|p| &mut p.c),
-        Var::M_r => Param(|p| &mut p.m_r),
-        Var::feed_ratio => Param(|p| &mut p.feed_ratio),
-        Var::k0 => Param(|p| &mut p.k0),
-        Var::k1 => Param(|p| &mut p.k1),
-        Var::R => Param(|p| &mut p.r),
-        Var::mu => Param(|p| &mut p.mu),
-        Var::d1 => Param(|p| &mut p.d1),
-        Var::d2 => Param(|p| &mut p.d2),
-        Var::w => Param(|p| &mut p.w),
-        Var::g => Param(|p| &mut p.g),
-        Var::integrator => Method,
-        Var::tolerance => Setting(|s| &mut s.tolerance),
-        Var::max_step => Setting(|s| &mut s.max_step),
-        Var::rk4_step => Setting(|s| &mut s.rk4_step),
-        Var::literal_friction => LiteralFriction,
-        Var::t_since => Setting(|s| &mut s.t_since),
-        Var::A_x => Measure(|m| m.a_x),
-        Var::A_y => Measure(|m| m.a_y),
-        Var::A_x_rev => Measure(|m| m.a_x_revolution),
-        Var::A_y_rev => Measure(|m| m.a_y_revolution),
-        Var::omega_mean => Measure(|m| m.omega),
-        Var::v_transport_mean => Measure(|m| m.v_transport),
-        Var::x_max => Measure(|m| m.max[0]),
-        Var::y_max => Measure(|m| m.max[1]),
-        Var::alpha_max => Measure(|m| m.max[2]),
-        Var::x_max_since => Measure(|m| m.max_since[0]),
-        Var::y_max_since => Measure(|m| m.max_since[1]),
-        Var::alpha_max_since => Measure(|m| m.max_since[2]),
+/// The `integrator` enumeration of the modelDescription.
+pub fn method_code(method: Method) -> i32 {
+    match method {
+        Method::Events => 1,
+        Method::Rk4 => 2,
+    }
+}
+
+fn set_method(v: &mut Values, code: i32) -> bool {
+    let method = match code {
+        1 => Method::Events,
+        2 => Method::Rk4,
+        _ => return false,
+    };
+    v.settings.method = method;
+    true
+}
+
+fn literal_friction(v: &Values) -> bool {
+    v.settings.friction == FrictionLaw::Literal
+}
+
+fn friction_of(literal: bool) -> FrictionLaw {
+    if literal {
+        FrictionLaw::Literal
+    } else {
+        FrictionLaw::Stick
+    }
+}
+
+impl Table for Values {
+    type Var = Var;
+    type Computed = Source;
+    const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
+
+    fn home(var: Var) -> Home<Values, Source> {
+        use Home::*;
+        use Source::*;
+        match var {
+            Var::M => Input { value: |v| &mut v.inputs.m, rate: |v| &mut v.inputs.m_rate },
+            Var::Q_x => Input { value: |v| &mut v.inputs.q_x, rate: |v| &mut v.inputs.q_x_rate },
+            Var::Q_y => Input { value: |v| &mut v.inputs.q_y, rate: |v| &mut v.inputs.q_y_rate },
+            Var::x => Computed(Output(|o| o.x)),
+            Var::y => Computed(Output(|o| o.y)),
+            Var::alpha => Computed(Output(|o| o.alpha)),
+            Var::phi => Computed(Output(|o| o.phi)),
+            Var::omega => Computed(Output(|o| o.omega)),
+            Var::x_dot => Computed(Output(|o| o.x_dot)),
+            Var::y_dot => Computed(Output(|o| o.y_dot)),
+            Var::alpha_dot => Computed(Output(|o| o.alpha_dot)),
+            Var::S1 => Computed(Output(|o| o.s1)),
+            Var::S2 => Computed(Output(|o| o.s2)),
+            Var::P => Computed(Output(|o| o.bearing_load)),
+            Var::F_sieve => Computed(Output(|o| o.sieve_force)),
+            Var::v_transport => Computed(Output(|o| o.transport_velocity)),
+            Var::x_layer1 => Computed(Output(|o| o.layer_x[0])),
+            Var::x_layer2 => Computed(Output(|o| o.layer_x[1])),
+            Var::x_layer3 => Computed(Output(|o| o.layer_x[2])),
+            Var::x_layer4 => Computed(Output(|o| o.layer_x[3])),
+            Var::E_mech => Computed(Output(|o| o.energy)),
+            Var::W_drive => Computed(Output(|o| o.drive_work)),
+            Var::D_bearing => Computed(Output(|o| o.bearing_loss)),
+            Var::D_rope => Computed(Output(|o| o.rope_loss)),
+            Var::D_impact => Computed(Output(|o| o.impact_loss)),
+            Var::D_friction => Computed(Output(|o| o.friction_loss)),
+            Var::y_11 => Computed(Output(|o| o.feed_y[0][0])),
+            Var::y_12 => Computed(Output(|o| o.feed_y[0][1])),
+            Var::y_13 => Computed(Output(|o| o.feed_y[0][2])),
+            Var::y_14 => Computed(Output(|o| o.feed_y[0][3])),
+            Var::y_21 => Computed(Output(|o| o.feed_y[1][0])),
+            Var::y_22 => Computed(Output(|o| o.feed_y[1][1])),
+            Var::y_23 => Computed(Output(|o| o.feed_y[1][2])),
+            Var::y_24 => Computed(Output(|o| o.feed_y[1][3])),
+            Var::y_31 => Computed(Output(|o| o.feed_y[2][0])),
+            Var::y_32 => Computed(Output(|o| o.feed_y[2][1])),
+            Var::y_33 => Computed(Output(|o| o.feed_y[2][2])),
+            Var::y_34 => Computed(Output(|o| o.feed_y[2][3])),
+            Var::y_41 => Computed(Output(|o| o.feed_y[3][0])),
+            Var::y_42 => Computed(Output(|o| o.feed_y[3][1])),
+            Var::y_43 => Computed(Output(|o| o.feed_y[3][2])),
+            Var::y_44 => Computed(Output(|o| o.feed_y[3][3])),
+            Var::y_sieve1 => Computed(Output(|o| o.sieve_y[0])),
+            Var::y_sieve2 => Computed(Output(|o| o.sieve_y[1])),
+            Var::y_sieve3 => Computed(Output(|o| o.sieve_y[2])),
+            Var::y_sieve4 => Computed(Output(|o| o.sieve_y[3])),
+            Var::m_o => Real(|v| &mut v.params.m_o),
+            Var::J_co => Real(|v| &mut v.params.j_co),
+            Var::m_n => Real(|v| &mut v.params.m_n),
+            Var::e => Real(|v| &mut v.params.e),
+            Var::J_cn => Real(|v| &mut v.params.j_cn),
+            Var::H_o => Real(|v| &mut v.params.h_o),
+            Var::h => Real(|v| &mut v.params.h),
+            Var::a => Real(|v| &mut v.params.a),
+            Var::k => Real(|v| &mut v.params.k),
+            Var::l1 => Real(|v| &mut v.params.l1),
+            Var::l2 => Real(|v| &mut v.params.l2),
+            Var::beta => Real(|v| &mut v.params.beta),
+            Var::psi => Real(|v| &mut v.params.psi),
+            Var::c => Real(|v| &mut v.params.c),
+            Var::M_r => Real(|v| &mut v.params.m_r),
+            Var::feed_ratio => Real(|v| &mut v.params.feed_ratio),
+            Var::k0 => Real(|v| &mut v.params.k0),
+            Var::k1 => Real(|v| &mut v.params.k1),
+            Var::R => Real(|v| &mut v.params.r),
+            Var::mu => Real(|v| &mut v.params.mu),
+            Var::d1 => Real(|v| &mut v.params.d1),
+            Var::d2 => Real(|v| &mut v.params.d2),
+            Var::w => Real(|v| &mut v.params.w),
+            Var::g => Real(|v| &mut v.params.g),
+            Var::integrator => Integer { get: |v| method_code(v.settings.method), set: set_method },
+            Var::tolerance => Real(|v| &mut v.settings.tolerance),
+            Var::max_step => Real(|v| &mut v.settings.max_step),
+            Var::rk4_step => Real(|v| &mut v.settings.rk4_step),
+            Var::literal_friction => {
+                Boolean { get: literal_friction, set: |v, b| v.settings.friction = friction_of(b) }
+            }
+            Var::t_since => Real(|v| &mut v.settings.t_since),
+            Var::A_x => Computed(Measure(|m| m.a_x)),
+            Var::A_y => Computed(Measure(|m| m.a_y)),
+            Var::A_x_rev => Computed(Measure(|m| m.a_x_revolution)),
+            Var::A_y_rev => Computed(Measure(|m| m.a_y_revolution)),
+            Var::omega_mean => Computed(Measure(|m| m.omega)),
+            Var::v_transport_mean => Computed(Measure(|m| m.v_transport)),
+            Var::x_max => Computed(Measure(|m| m.max[0])),
+            Var::y_max => Computed(Measure(|m| m.max[1])),
+            Var::alpha_max => Computed(Measure(|m| m.max[2])),
+            Var::x_max_since => Computed(Measure(|m| m.max_since[0])),
+            Var::y_max_since => Computed(Measure(|m| m.max_since[1])),
+            Var::alpha_max_since => Computed(Measure(|m| m.max_since[2])),
+        }
     }
 }

@@ -3,19 +3,11 @@
 //! initialization mode).
 
 use crate::error::ScreenError;
-use crate::homes::{home, Home};
+use crate::homes::{Source, Values};
 use crate::variables::{Var, DESCRIPTION};
-use fmi2_export::{Causality, Description, Reader, Slave, Unsupported, Writer};
+use fmi2_export::{Changed, Description, Got, HomeError, Reader, Slave, Table, Writer};
 use screen_model::measure::running::Measured;
-use screen_model::{FrictionLaw, Inputs, Method, Outputs, Params, Settings, Simulator, SNAPSHOT_LEN};
-
-/// The values of the variables that are not outputs.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-struct Values {
-    params: Params,
-    settings: Settings,
-    inputs: Inputs,
-}
+use screen_model::{Outputs, Simulator, SNAPSHOT_LEN};
 
 pub struct Screen {
     values: Values,
@@ -25,30 +17,6 @@ pub struct Screen {
     outputs: Option<Outputs>,
     /// The running measures at the simulator's current time, read when first asked for.
     measured: Option<Measured>,
-}
-
-/// The `integrator` enumeration of the modelDescription.
-fn method_code(method: Method) -> i32 {
-    match method {
-        Method::Events => 1,
-        Method::Rk4 => 2,
-    }
-}
-
-fn method_of(code: i32) -> Result<Method, ScreenError> {
-    match code {
-        1 => Ok(Method::Events),
-        2 => Ok(Method::Rk4),
-        _ => Err(ScreenError::Integrator(code)),
-    }
-}
-
-fn friction_of(literal: bool) -> FrictionLaw {
-    if literal {
-        FrictionLaw::Literal
-    } else {
-        FrictionLaw::Stick
-    }
 }
 
 impl Screen {
@@ -86,10 +54,6 @@ impl Screen {
         self.outputs = None;
         self.measured = None;
     }
-
-    fn no_value(var: Var, kind: &'static str) -> ScreenError {
-        ScreenError::NoSuchValue { var, kind }
-    }
 }
 
 impl Slave for Screen {
@@ -102,75 +66,43 @@ impl Slave for Screen {
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, ScreenError> {
-        let v = &mut self.values;
-        match home(var) {
-            Home::Param(field) => Ok(*field(&mut v.params)),
-            Home::Setting(field) => Ok(*field(&mut v.settings)),
-            Home::Input { value, .. } => Ok(*value(&mut v.inputs)),
-            Home::Output(field) => self.outputs().map(|o| field(&o)),
-            Home::Measure(field) => self.measured().map(|m| field(&m)),
-            Home::Method | Home::LiteralFriction => Err(Self::no_value(var, "Real")),
+        match self.values.get_real(var)? {
+            Got::Stored(x) => Ok(x),
+            Got::Computed(Source::Output(field)) => self.outputs().map(|o| field(&o)),
+            Got::Computed(Source::Measure(field)) => self.measured().map(|m| field(&m)),
         }
     }
 
     fn set_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
-        let v = &mut self.values;
-        match home(var) {
-            Home::Param(field) => *field(&mut v.params) = x,
-            Home::Setting(field) => *field(&mut v.settings) = x,
-            Home::Input { value, .. } => {
-                *value(&mut v.inputs) = x;
-                self.outputs = None;
-                return Ok(());
-            }
-            Home::Output(_) | Home::Measure(_) | Home::Method | Home::LiteralFriction => {
-                return Err(Self::no_value(var, "settable Real"))
-            }
+        match self.values.set_real(var, x)? {
+            Changed::Parameter => self.invalidate(),
+            Changed::Input => self.outputs = None,
         }
-        self.invalidate();
         Ok(())
     }
 
     fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
-        match home(var) {
-            Home::Method => Ok(method_code(self.values.settings.method)),
-            _ => Err(Self::no_value(var, "Integer")),
-        }
+        Ok(self.values.get_integer(var)?)
     }
 
     fn set_integer(&mut self, var: Var, i: i32) -> Result<(), ScreenError> {
-        match home(var) {
-            Home::Method => self.values.settings.method = method_of(i)?,
-            _ => return Err(Self::no_value(var, "Integer")),
-        }
+        self.values.set_integer(var, i)?;
         self.invalidate();
         Ok(())
     }
 
     fn get_boolean(&mut self, var: Var) -> Result<bool, ScreenError> {
-        match home(var) {
-            Home::LiteralFriction => Ok(self.values.settings.friction == FrictionLaw::Literal),
-            _ => Err(Self::no_value(var, "Boolean")),
-        }
+        Ok(self.values.get_boolean(var)?)
     }
 
     fn set_boolean(&mut self, var: Var, b: bool) -> Result<(), ScreenError> {
-        match home(var) {
-            Home::LiteralFriction => self.values.settings.friction = friction_of(b),
-            _ => return Err(Self::no_value(var, "Boolean")),
-        }
+        self.values.set_boolean(var, b)?;
         self.invalidate();
         Ok(())
     }
 
-    /// First derivatives only: the inputs change linearly over a step.
     fn set_real_input_derivative(&mut self, var: Var, order: i32, x: f64) -> Result<(), ScreenError> {
-        match home(var) {
-            Home::Input { rate, .. } if order == 1 => *rate(&mut self.values.inputs) = x,
-            Home::Input { .. } => return Err(Unsupported("input derivatives of order 2 and above").into()),
-            _ => return Err(Self::no_value(var, "input derivative")),
-        }
-        Ok(())
+        Ok(self.values.set_rate(var, order, x)?)
     }
 
     /// The rates of the coordinates: the states' own derivatives at the current time.
@@ -182,7 +114,7 @@ impl Slave for Screen {
             Var::alpha => Ok(o.alpha_dot),
             Var::phi => Ok(o.omega),
             Var::omega => Ok(o.omega_dot),
-            _ => Err(Self::no_value(var, "output derivative")),
+            _ => Err(HomeError::NoSuchValue { var, kind: "output derivative" }.into()),
         }
     }
 
@@ -194,36 +126,17 @@ impl Slave for Screen {
         let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
         simulator.step(h, &self.values.inputs)?;
         // Interpolated inputs go on along their rates until set again (within their ranges).
-        let inputs = &mut self.values.inputs;
-        for variable in DESCRIPTION.variables.iter().filter(|v| v.causality == Causality::Input) {
-            if let Home::Input { value, rate } = home(variable.var) {
-                let x = *value(inputs) + h * *rate(inputs);
-                *value(inputs) = x.clamp(variable.min, variable.max);
-            }
-        }
+        self.values.advance_inputs(h);
         self.outputs = None;
         self.measured = None;
         Ok(())
     }
 
-    /// Every non-output variable (in value-reference order), the input rates, then the
-    /// simulator's snapshot if there is one.
+    /// Every non-output variable (in value-reference order, the inputs with their rates), then
+    /// the simulator's snapshot if there is one.
     fn write_state(&self, out: &mut Vec<u8>) {
-        let mut v = self.values;
         let mut w = Writer(out);
-        for variable in DESCRIPTION.variables {
-            match home(variable.var) {
-                Home::Param(field) => w.f64(*field(&mut v.params)),
-                Home::Setting(field) => w.f64(*field(&mut v.settings)),
-                Home::Input { value, rate } => {
-                    w.f64(*value(&mut v.inputs));
-                    w.f64(*rate(&mut v.inputs));
-                }
-                Home::Method => w.u32(method_code(v.settings.method) as u32),
-                Home::LiteralFriction => w.bool(v.settings.friction == FrictionLaw::Literal),
-                Home::Output(_) | Home::Measure(_) => {}
-            }
-        }
+        self.values.write(&mut w);
         w.bool(self.simulator.is_some());
         if let Some(simulator) = &self.simulator {
             // The FMU state's envelope checks these bytes: the snapshot is its payload alone.
@@ -232,26 +145,8 @@ impl Slave for Screen {
     }
 
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), ScreenError> {
-        let mut v = Values::default();
         let mut r = Reader::new(bytes);
-        for variable in DESCRIPTION.variables {
-            match home(variable.var) {
-                Home::Param(field) => *field(&mut v.params) = r.f64()?,
-                Home::Setting(field) => *field(&mut v.settings) = r.f64()?,
-                Home::Input { value, rate } => {
-                    // The checks fmi2SetReal makes: a forged state must not slip past them.
-                    let (x, dx) = (r.f64()?, r.f64()?);
-                    if !(x.is_finite() && dx.is_finite() && variable.min <= x && x <= variable.max) {
-                        return Err(ScreenError::InputOutOfRange { var: variable.var, value: x, rate: dx });
-                    }
-                    *value(&mut v.inputs) = x;
-                    *rate(&mut v.inputs) = dx;
-                }
-                Home::Method => v.settings.method = method_of(r.u32()? as i32)?,
-                Home::LiteralFriction => v.settings.friction = friction_of(r.bool()?),
-                Home::Output(_) | Home::Measure(_) => {}
-            }
-        }
+        let v = Values::read(&mut r)?;
         let snapshot = if r.bool()? { Some(r.take(SNAPSHOT_LEN)?) } else { None };
         r.finish()?;
         // Changes only from here on, the fallible one first: a failure leaves the model as it was.
@@ -274,6 +169,7 @@ impl Slave for Screen {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use screen_model::{Inputs, Params, Settings};
 
     fn started() -> Screen {
         let mut screen = Screen::new();

@@ -2,7 +2,7 @@
 
 use crate::variables::Var;
 use drives::ParamError;
-use fmi2_export::{ReadError, Unsupported};
+use fmi2_export::{HomeError, ReadError, Unsupported};
 use std::fmt;
 
 #[derive(Debug)]
@@ -11,16 +11,8 @@ pub enum MotorError {
     Param(ParamError),
     FmuState(ReadError),
     Unsupported(Unsupported),
-    /// An Integer or Enumeration value outside what the variable means.
-    Code {
-        var: Var,
-        value: i32,
-    },
-    /// A variable asked for through a function of another type.
-    NoSuchValue {
-        var: Var,
-        kind: &'static str,
-    },
+    /// A request the home table refuses (a wrong type, a code, a forged input).
+    Home(HomeError<Var>),
     /// A step before initialization built the drive.
     NotInitialized,
 }
@@ -31,8 +23,7 @@ impl fmt::Display for MotorError {
             MotorError::Param(e) => write!(f, "the drive cannot be built: {e}"),
             MotorError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
             MotorError::Unsupported(e) => e.fmt(f),
-            MotorError::Code { var, value } => write!(f, "{var:?} = {value} names no value of the variable"),
-            MotorError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
+            MotorError::Home(e) => e.fmt(f),
             MotorError::NotInitialized => f.write_str("the model was not initialized"),
         }
     }
@@ -55,5 +46,11 @@ impl From<ReadError> for MotorError {
 impl From<Unsupported> for MotorError {
     fn from(e: Unsupported) -> Self {
         MotorError::Unsupported(e)
+    }
+}
+
+impl From<HomeError<Var>> for MotorError {
+    fn from(e: HomeError<Var>) -> Self {
+        MotorError::Home(e)
     }
 }

@@ -3,17 +3,13 @@
 //! initialization).
 
 use crate::error::MotorError;
-use crate::homes::{home, Home};
+use crate::homes::{Source, Values};
 use crate::variables::{Var, DESCRIPTION};
-use drives::{Drive, DriveModel, DriveParams, Outputs, Peaks, Sense, MAX_FLUXES};
-use fmi2_export::{communication_tolerance, Description, Reader, Slave, Unsupported, Writer};
+use drives::{Drive, Outputs, Peaks, MAX_FLUXES};
+use fmi2_export::{communication_tolerance, Changed, Description, Got, HomeError, Reader, Slave, Table, Writer};
 
 pub struct Motor {
-    params: DriveParams,
-    /// `omega`: shaft speed as set, rad/s.
-    omega: f64,
-    /// `d omega/dt` over the next step as set by `fmi2SetRealInputDerivatives`, rad/s².
-    omega_rate: f64,
+    values: Values,
     /// Time of the drive's state, s. The layer passes each step's start; before the first step
     /// the drive is at its initial state, evaluated at 0.
     t: f64,
@@ -22,56 +18,24 @@ pub struct Motor {
     peaks: Peaks,
 }
 
-fn sense_code(sense: Sense) -> i32 {
-    sense.sign() as i32
-}
-
-fn sense_of(code: i32) -> Option<Sense> {
-    match code {
-        1 => Some(Sense::Positive),
-        -1 => Some(Sense::Negative),
-        _ => None,
-    }
-}
-
-/// The parameter values as Integers, or `None` for a variable that is not one.
-fn integer(p: &DriveParams, var: Var) -> Option<i32> {
-    match home(var) {
-        Home::Model => Some(p.model.code()),
-        Home::Sense => Some(sense_code(p.sense)),
-        Home::PolePairs(field) => {
-            let mut copy = *p;
-            Some(*field(&mut copy) as i32)
-        }
-        Home::Real(_) | Home::Input | Home::Output(_) | Home::Peak(_) => None,
-    }
-}
-
-fn set_integer(p: &mut DriveParams, var: Var, value: i32) -> Result<(), MotorError> {
-    let bad = MotorError::Code { var, value };
-    match home(var) {
-        Home::Model => p.model = DriveModel::of(value).ok_or(bad)?,
-        Home::Sense => p.sense = sense_of(value).ok_or(bad)?,
-        Home::PolePairs(field) => *field(p) = u32::try_from(value).ok().filter(|&n| n > 0).ok_or(bad)?,
-        Home::Real(_) | Home::Input | Home::Output(_) | Home::Peak(_) => {
-            return Err(MotorError::NoSuchValue { var, kind: "Integer" })
-        }
-    }
-    Ok(())
-}
-
 impl Motor {
     fn drive(&mut self) -> Result<&mut Drive, MotorError> {
         let drive = match self.drive.take() {
             Some(d) => d,
-            None => Drive::new(&self.params)?,
+            None => Drive::new(&self.values.params)?,
         };
         Ok(self.drive.insert(drive))
     }
 
     fn outputs(&mut self) -> Result<Outputs, MotorError> {
-        let (t, omega) = (self.t, self.omega);
+        let (t, omega) = (self.t, self.values.omega);
         Ok(self.drive()?.outputs(t, omega))
+    }
+
+    /// A parameter changed: the drive must be built anew and its peaks start again.
+    fn invalidate(&mut self) {
+        self.drive = None;
+        self.peaks = Peaks::default();
     }
 }
 
@@ -81,67 +45,45 @@ impl Slave for Motor {
     const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
     fn new() -> Self {
-        Motor {
-            params: DriveParams::default(),
-            omega: 0.0,
-            omega_rate: 0.0,
-            t: 0.0,
-            drive: None,
-            peaks: Peaks::default(),
-        }
+        Motor { values: Values::default(), t: 0.0, drive: None, peaks: Peaks::default() }
     }
 
     fn get_real(&mut self, var: Var) -> Result<f64, MotorError> {
-        match home(var) {
-            Home::Real(field) => Ok(*field(&mut self.params)),
-            Home::Input => Ok(self.omega),
-            Home::Output(field) => self.outputs().map(|o| field(&o)),
-            Home::Peak(field) => Ok(field(&self.peaks)),
-            Home::Model | Home::Sense | Home::PolePairs(_) => Err(MotorError::NoSuchValue { var, kind: "Real" }),
+        match self.values.get_real(var)? {
+            Got::Stored(x) => Ok(x),
+            Got::Computed(Source::Output(field)) => self.outputs().map(|o| field(&o)),
+            Got::Computed(Source::Peak(field)) => Ok(field(&self.peaks)),
         }
     }
 
     fn set_real(&mut self, var: Var, x: f64) -> Result<(), MotorError> {
-        match home(var) {
-            Home::Real(field) => *field(&mut self.params) = x,
-            Home::Input => {
-                self.omega = x;
-                return Ok(());
-            }
-            _ => return Err(MotorError::NoSuchValue { var, kind: "settable Real" }),
+        if self.values.set_real(var, x)? == Changed::Parameter {
+            self.invalidate();
         }
-        self.drive = None;
-        self.peaks = Peaks::default();
         Ok(())
     }
 
     fn get_integer(&mut self, var: Var) -> Result<i32, MotorError> {
-        integer(&self.params, var).ok_or(MotorError::NoSuchValue { var, kind: "Integer" })
+        Ok(self.values.get_integer(var)?)
     }
 
     fn set_integer(&mut self, var: Var, value: i32) -> Result<(), MotorError> {
-        set_integer(&mut self.params, var, value)?;
-        self.drive = None;
-        self.peaks = Peaks::default();
+        self.values.set_integer(var, value)?;
+        self.invalidate();
         Ok(())
     }
 
     /// First derivatives of the speed only: it changes linearly over a step.
     fn set_real_input_derivative(&mut self, var: Var, order: i32, x: f64) -> Result<(), MotorError> {
-        match home(var) {
-            Home::Input if order == 1 => self.omega_rate = x,
-            Home::Input => return Err(Unsupported("input derivatives of order 2 and above").into()),
-            _ => return Err(MotorError::NoSuchValue { var, kind: "input derivative" }),
-        }
-        Ok(())
+        Ok(self.values.set_rate(var, order, x)?)
     }
 
     /// `dM/dt` with the speed's rate as set by `fmi2SetRealInputDerivatives`.
     fn get_real_output_derivative(&mut self, var: Var, _order: i32) -> Result<f64, MotorError> {
-        let (t, omega, omega_rate) = (self.t, self.omega, self.omega_rate);
-        match home(var) {
-            Home::Output(_) if var == Var::M => Ok(self.drive()?.moment_rate(t, omega, omega_rate)),
-            _ => Err(MotorError::NoSuchValue { var, kind: "output derivative" }),
+        let (t, omega, omega_rate) = (self.t, self.values.omega, self.values.omega_rate);
+        match var {
+            Var::M => Ok(self.drive()?.moment_rate(t, omega, omega_rate)),
+            _ => Err(HomeError::NoSuchValue { var, kind: "output derivative" }.into()),
         }
     }
 
@@ -150,7 +92,7 @@ impl Slave for Motor {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), MotorError> {
-        let (start, end) = (self.omega, self.omega + self.omega_rate * h);
+        let (start, end) = (self.values.omega, self.values.omega + self.values.omega_rate * h);
         let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
         // A communication point that the layer takes for the current time, if it is that close
         // to a supply instant, is the instant: every master switches at the same point.
@@ -160,19 +102,12 @@ impl Slave for Motor {
         Ok(())
     }
 
-    /// Every parameter (in value-reference order), the input and its rate, the time, then the
-    /// flux linkages if the drive is built.
+    /// Every parameter and the input with its rate (in value-reference order), the time, the
+    /// peaks, then the flux linkages if the drive is built.
     fn write_state(&self, out: &mut Vec<u8>) {
-        let mut p = self.params;
         let mut w = Writer(out);
-        for variable in DESCRIPTION.variables {
-            match home(variable.var) {
-                Home::Real(field) => w.f64(*field(&mut p)),
-                Home::Model | Home::Sense | Home::PolePairs(_) => w.u32(integer(&p, variable.var).unwrap_or(0) as u32),
-                Home::Input | Home::Output(_) | Home::Peak(_) => {}
-            }
-        }
-        for x in [self.omega, self.omega_rate, self.t, self.peaks.m, self.peaks.i_s] {
+        self.values.write(&mut w);
+        for x in [self.t, self.peaks.m, self.peaks.i_s] {
             w.f64(x);
         }
         w.u64(self.peaks.next);
@@ -183,21 +118,14 @@ impl Slave for Motor {
     }
 
     fn read_state(&mut self, bytes: &[u8]) -> Result<(), MotorError> {
-        let mut p = DriveParams::default();
         let mut r = Reader::new(bytes);
-        for variable in DESCRIPTION.variables {
-            match home(variable.var) {
-                Home::Real(field) => *field(&mut p) = r.f64()?,
-                Home::Model | Home::Sense | Home::PolePairs(_) => set_integer(&mut p, variable.var, r.u32()? as i32)?,
-                Home::Input | Home::Output(_) | Home::Peak(_) => {}
-            }
-        }
-        let (omega, omega_rate, t) = (r.f64()?, r.f64()?, r.f64()?);
+        let values = Values::read(&mut r)?;
+        let t = r.f64()?;
         let peaks = Peaks { m: r.f64()?, i_s: r.f64()?, next: r.u64()? };
         // The fallible part first: a failure leaves the model as it was.
         let drive = match r.bool()? {
             true => {
-                let mut drive = Drive::new(&p)?;
+                let mut drive = Drive::new(&values.params)?;
                 // As many fluxes as the selected drive has.
                 let mut psi = [0.0; MAX_FLUXES];
                 let n = drive.state().len();
@@ -210,7 +138,7 @@ impl Slave for Motor {
             false => None,
         };
         r.finish()?;
-        *self = Motor { params: p, omega, omega_rate, t, drive, peaks };
+        *self = Motor { values, t, drive, peaks };
         Ok(())
     }
 }
@@ -218,6 +146,7 @@ impl Slave for Motor {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use drives::{DriveModel, DriveParams, Sense};
     use fmi2_export::Start;
 
     /// A model with the modelDescription's start values applied, as the layer does.
@@ -237,7 +166,7 @@ mod tests {
 
     #[test]
     fn start_values_are_the_drive_crates_defaults() {
-        assert_eq!(started().params, DriveParams::default());
+        assert_eq!(started().values.params, DriveParams::default());
         let p = DriveParams::default();
         assert_eq!(p.kloss_law(), drives::Kloss::default(), "docs/model.md's Kloss law, braking at the default U_dc");
         assert_eq!(p.supply(), drives::Mains::default());
@@ -290,7 +219,7 @@ mod tests {
         assert_eq!(other.get_real(Var::M).unwrap(), motor.get_real(Var::M).unwrap());
         other.read_state(&before).unwrap();
         assert!(other.drive.is_none());
-        assert_eq!(other.params.sense, Sense::Positive);
+        assert_eq!(other.values.params.sense, Sense::Positive);
     }
 
     #[test]

@@ -1,0 +1,215 @@
+//! The home table: where each variable of the modelDescription lives in a model's values
+//! (parameter and setting fields, inputs with their rates) or which of its computed values it
+//! reads (outputs). A model writes its table as one exhaustive `match` over the generated
+//! `Var`; reading, setting and saving the stored values are written here once.
+
+use crate::bytes::{ReadError, Reader, Writer};
+use crate::slave::Unsupported;
+use crate::variables::{Causality, Description};
+use std::fmt;
+
+/// Where one variable lives. `V` is the model's stored values, `C` names its computed values.
+pub enum Home<V, C> {
+    /// A Real parameter or setting: a change rebuilds what depends on it.
+    Real(fn(&mut V) -> &mut f64),
+    /// An Integer (or a code of an enumeration): `set` refuses a code that means nothing.
+    Integer {
+        get: fn(&V) -> i32,
+        set: fn(&mut V, i32) -> bool,
+    },
+    Boolean {
+        get: fn(&V) -> bool,
+        set: fn(&mut V, bool),
+    },
+    /// A Real input and its first time derivative: a change keeps the built model.
+    Input {
+        value: fn(&mut V) -> &mut f64,
+        rate: fn(&mut V) -> &mut f64,
+    },
+    /// A value the model computes (an output).
+    Computed(C),
+}
+
+/// What a Real variable reads: a stored value, or which value the model must compute.
+pub enum Got<C> {
+    Stored(f64),
+    Computed(C),
+}
+
+/// What a successful `set_real` changed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Changed {
+    /// A parameter or setting: the model built from the values is stale.
+    Parameter,
+    Input,
+}
+
+/// Why the table refused a request.
+#[derive(Debug)]
+pub enum HomeError<V> {
+    /// A variable asked for through a function of another type.
+    NoSuchValue {
+        var: V,
+        kind: &'static str,
+    },
+    /// An Integer value outside what the variable means.
+    Code {
+        var: V,
+        value: i32,
+    },
+    /// An FMU state whose input value or rate is not finite or outside the input's range.
+    InputOutOfRange {
+        var: V,
+        value: f64,
+        rate: f64,
+    },
+    Unsupported(Unsupported),
+    FmuState(ReadError),
+}
+
+impl<V: fmt::Debug> fmt::Display for HomeError<V> {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            HomeError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
+            HomeError::Code { var, value } => write!(f, "{var:?} = {value} names no value of the variable"),
+            HomeError::InputOutOfRange { var, value, rate } => {
+                write!(f, "the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")
+            }
+            HomeError::Unsupported(e) => e.fmt(f),
+            HomeError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
+        }
+    }
+}
+
+impl<V> From<ReadError> for HomeError<V> {
+    fn from(e: ReadError) -> Self {
+        HomeError::FmuState(e)
+    }
+}
+
+/// A model's stored values with their home table; the provided methods serve every FMU.
+pub trait Table: Copy + Default {
+    /// The generated enum with one variant per variable of the modelDescription.
+    type Var: Copy + fmt::Debug + 'static;
+    /// Names a value the model computes.
+    type Computed: Copy;
+
+    /// The generated interface table.
+    const DESCRIPTION: &'static Description<Self::Var>;
+
+    /// The home of each variable: one exhaustive `match`.
+    fn home(var: Self::Var) -> Home<Self, Self::Computed>;
+
+    fn get_real(&mut self, var: Self::Var) -> Result<Got<Self::Computed>, HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Real(field) => Ok(Got::Stored(*field(self))),
+            Home::Input { value, .. } => Ok(Got::Stored(*value(self))),
+            Home::Computed(c) => Ok(Got::Computed(c)),
+            Home::Integer { .. } | Home::Boolean { .. } => Err(HomeError::NoSuchValue { var, kind: "Real" }),
+        }
+    }
+
+    fn set_real(&mut self, var: Self::Var, x: f64) -> Result<Changed, HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Real(field) => *field(self) = x,
+            Home::Input { value, .. } => {
+                *value(self) = x;
+                return Ok(Changed::Input);
+            }
+            _ => return Err(HomeError::NoSuchValue { var, kind: "settable Real" }),
+        }
+        Ok(Changed::Parameter)
+    }
+
+    fn get_integer(&self, var: Self::Var) -> Result<i32, HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Integer { get, .. } => Ok(get(self)),
+            _ => Err(HomeError::NoSuchValue { var, kind: "Integer" }),
+        }
+    }
+
+    fn set_integer(&mut self, var: Self::Var, value: i32) -> Result<(), HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Integer { set, .. } if set(self, value) => Ok(()),
+            Home::Integer { .. } => Err(HomeError::Code { var, value }),
+            _ => Err(HomeError::NoSuchValue { var, kind: "Integer" }),
+        }
+    }
+
+    fn get_boolean(&self, var: Self::Var) -> Result<bool, HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Boolean { get, .. } => Ok(get(self)),
+            _ => Err(HomeError::NoSuchValue { var, kind: "Boolean" }),
+        }
+    }
+
+    fn set_boolean(&mut self, var: Self::Var, b: bool) -> Result<(), HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Boolean { set, .. } => set(self, b),
+            _ => return Err(HomeError::NoSuchValue { var, kind: "Boolean" }),
+        }
+        Ok(())
+    }
+
+    /// First derivatives only: an input changes linearly over a step.
+    fn set_rate(&mut self, var: Self::Var, order: i32, x: f64) -> Result<(), HomeError<Self::Var>> {
+        match Self::home(var) {
+            Home::Input { rate, .. } if order == 1 => *rate(self) = x,
+            Home::Input { .. } => {
+                return Err(HomeError::Unsupported(Unsupported("input derivatives of order 2 and above")))
+            }
+            _ => return Err(HomeError::NoSuchValue { var, kind: "input derivative" }),
+        }
+        Ok(())
+    }
+
+    /// Each input goes on along its rate over `h` (within its range) until set again.
+    fn advance_inputs(&mut self, h: f64) {
+        for variable in Self::DESCRIPTION.variables.iter().filter(|v| v.causality == Causality::Input) {
+            if let Home::Input { value, rate } = Self::home(variable.var) {
+                let x = *value(self) + h * *rate(self);
+                *value(self) = x.clamp(variable.min, variable.max);
+            }
+        }
+    }
+
+    /// Every stored value in value-reference order (an input with its rate).
+    fn write(&self, w: &mut Writer) {
+        let mut v = *self;
+        for variable in Self::DESCRIPTION.variables {
+            match Self::home(variable.var) {
+                Home::Real(field) => w.f64(*field(&mut v)),
+                Home::Integer { get, .. } => w.u32(get(&v) as u32),
+                Home::Boolean { get, .. } => w.bool(get(&v)),
+                Home::Input { value, rate } => {
+                    w.f64(*value(&mut v));
+                    w.f64(*rate(&mut v));
+                }
+                Home::Computed(_) => {}
+            }
+        }
+    }
+
+    /// What [`write`](Self::write) wrote, with the checks a setter makes on codes and inputs: a
+    /// forged state must not slip past them.
+    fn read(r: &mut Reader) -> Result<Self, HomeError<Self::Var>> {
+        let mut v = Self::default();
+        for variable in Self::DESCRIPTION.variables {
+            match Self::home(variable.var) {
+                Home::Real(field) => *field(&mut v) = r.f64()?,
+                Home::Integer { .. } => v.set_integer(variable.var, r.u32()? as i32)?,
+                Home::Boolean { set, .. } => set(&mut v, r.bool()?),
+                Home::Input { value, rate } => {
+                    let (x, dx) = (r.f64()?, r.f64()?);
+                    if !(x.is_finite() && dx.is_finite() && variable.min <= x && x <= variable.max) {
+                        return Err(HomeError::InputOutOfRange { var: variable.var, value: x, rate: dx });
+                    }
+                    *value(&mut v) = x;
+                    *rate(&mut v) = dx;
+                }
+                Home::Computed(_) => {}
+            }
+        }
+        Ok(v)
+    }
+}
