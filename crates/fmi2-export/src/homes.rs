@@ -213,3 +213,108 @@ pub trait Table: Copy + Default {
         Ok(v)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::state::{State, States};
+    use crate::variables::{Capabilities, Kind, Start, Variable};
+
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    enum Var {
+        Gain,
+        Mode,
+        U,
+        Y,
+    }
+
+    /// A gain, a mode code of 1 or 2, an input `u` in [-1, 1] with its rate; `y` is computed.
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    struct Values {
+        gain: f64,
+        mode: i32,
+        u: f64,
+        u_rate: f64,
+    }
+
+    const fn variable(var: Var, vr: u32, kind: Kind, causality: Causality, min: f64, max: f64) -> Variable<Var> {
+        let settable = States::of(&[State::Instantiated]);
+        Variable { var, name: "v", vr, kind, causality, settable, start: Start::None, min, max }
+    }
+
+    const DESCRIPTION: Description<Var> = Description {
+        model_identifier: "Table",
+        guid: "{table}",
+        capabilities: Capabilities {
+            can_handle_variable_communication_step_size: true,
+            can_interpolate_inputs: true,
+            can_get_and_set_fmu_state: true,
+            can_serialize_fmu_state: true,
+            max_output_derivative_order: 0,
+        },
+        variables: &[
+            variable(Var::Gain, 1, Kind::Real, Causality::Parameter, f64::NEG_INFINITY, f64::INFINITY),
+            variable(Var::Mode, 2, Kind::Integer, Causality::Parameter, 1.0, 2.0),
+            variable(Var::U, 3, Kind::Real, Causality::Input, -1.0, 1.0),
+            variable(Var::Y, 4, Kind::Real, Causality::Output, f64::NEG_INFINITY, f64::INFINITY),
+        ],
+    };
+
+    fn set_mode(v: &mut Values, code: i32) -> bool {
+        let known = (1..=2).contains(&code);
+        if known {
+            v.mode = code;
+        }
+        known
+    }
+
+    impl Table for Values {
+        type Var = Var;
+        type Computed = ();
+        const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
+
+        fn home(var: Var) -> Home<Values, ()> {
+            match var {
+                Var::Gain => Home::Real(|v| &mut v.gain),
+                Var::Mode => Home::Integer { get: |v| v.mode, set: set_mode },
+                Var::U => Home::Input { value: |v| &mut v.u, rate: |v| &mut v.u_rate },
+                Var::Y => Home::Computed(()),
+            }
+        }
+    }
+
+    #[test]
+    fn a_setter_says_what_changed_and_refuses_what_means_nothing() {
+        let mut v = Values::default();
+        assert_eq!(v.set_real(Var::Gain, 2.0).unwrap(), Changed::Parameter);
+        assert_eq!(v.set_real(Var::U, 0.5).unwrap(), Changed::Input);
+        assert!(matches!(v.get_real(Var::Y).unwrap(), Got::Computed(())));
+        assert!(matches!(v.set_real(Var::Y, 1.0), Err(HomeError::NoSuchValue { var: Var::Y, .. })));
+        let refused = v.set_integer(Var::Mode, 3).unwrap_err();
+        assert_eq!(refused.to_string(), "Mode = 3 names no value of the variable");
+        assert!(matches!(v.set_rate(Var::U, 2, 1.0), Err(HomeError::Unsupported(_))));
+    }
+
+    #[test]
+    fn inputs_follow_their_rates_within_their_range() {
+        let mut v = Values { u: 0.5, u_rate: 2.0, ..Values::default() };
+        v.advance_inputs(0.1);
+        assert_eq!(v.u, 0.7);
+        v.advance_inputs(1.0);
+        assert_eq!(v.u, 1.0, "clamped to max");
+    }
+
+    #[test]
+    fn the_stored_values_round_trip_and_a_forged_input_is_refused() {
+        let v = Values { gain: -3.5, mode: 2, u: 0.25, u_rate: -1.0 };
+        let mut bytes = Vec::new();
+        v.write(&mut Writer(&mut bytes));
+        assert_eq!(bytes.len(), 8 + 4 + 16, "gain, the mode's code, u and its rate; y is not stored");
+        assert_eq!(Values::read(&mut Reader::new(&bytes)).unwrap(), v);
+        let mut forged = bytes.clone();
+        forged[12..20].copy_from_slice(&1.5f64.to_le_bytes());
+        assert!(matches!(Values::read(&mut Reader::new(&forged)), Err(HomeError::InputOutOfRange { var: Var::U, .. })));
+        forged[8..12].copy_from_slice(&7u32.to_le_bytes());
+        assert!(matches!(Values::read(&mut Reader::new(&forged)), Err(HomeError::Code { var: Var::Mode, value: 7 })));
+    }
+}
