@@ -12,6 +12,8 @@ use std::fmt;
 pub enum Home<V, C> {
     /// A Real parameter or setting: a change rebuilds what depends on it.
     Real(fn(&mut V) -> &mut f64),
+    /// A calculated parameter: a function of the stored values, read only, not stored.
+    Calculated(fn(&V) -> f64),
     /// An Integer (or a code of an enumeration): `set` refuses a code that means nothing.
     Integer {
         get: fn(&V) -> i32,
@@ -103,6 +105,7 @@ pub trait Table: Copy + Default {
     fn get_real(&mut self, var: Self::Var) -> Result<Got<Self::Computed>, HomeError<Self::Var>> {
         match Self::home(var) {
             Home::Real(field) => Ok(Got::Stored(*field(self))),
+            Home::Calculated(of) => Ok(Got::Stored(of(self))),
             Home::Input { value, .. } => Ok(Got::Stored(*value(self))),
             Home::Computed(c) => Ok(Got::Computed(c)),
             Home::Integer { .. } | Home::Boolean { .. } => Err(HomeError::NoSuchValue { var, kind: "Real" }),
@@ -185,7 +188,7 @@ pub trait Table: Copy + Default {
                     w.f64(*value(&mut v));
                     w.f64(*rate(&mut v));
                 }
-                Home::Computed(_) => {}
+                Home::Calculated(_) | Home::Computed(_) => {}
             }
         }
     }
@@ -207,7 +210,7 @@ pub trait Table: Copy + Default {
                     *value(&mut v) = x;
                     *rate(&mut v) = dx;
                 }
-                Home::Computed(_) => {}
+                Home::Calculated(_) | Home::Computed(_) => {}
             }
         }
         Ok(v)
@@ -226,6 +229,7 @@ mod tests {
         Mode,
         U,
         Y,
+        Twice,
     }
 
     /// A gain, a mode code of 1 or 2, an input `u` in [-1, 1] with its rate; `y` is computed.
@@ -257,6 +261,7 @@ mod tests {
             variable(Var::Mode, 2, Kind::Integer, Causality::Parameter, 1.0, 2.0),
             variable(Var::U, 3, Kind::Real, Causality::Input, -1.0, 1.0),
             variable(Var::Y, 4, Kind::Real, Causality::Output, f64::NEG_INFINITY, f64::INFINITY),
+            variable(Var::Twice, 5, Kind::Real, Causality::CalculatedParameter, f64::NEG_INFINITY, f64::INFINITY),
         ],
     };
 
@@ -279,6 +284,7 @@ mod tests {
                 Var::Mode => Home::Integer { get: |v| v.mode, set: set_mode },
                 Var::U => Home::Input { value: |v| &mut v.u, rate: |v| &mut v.u_rate },
                 Var::Y => Home::Computed(()),
+                Var::Twice => Home::Calculated(|v| 2.0 * v.gain),
             }
         }
     }
@@ -289,6 +295,8 @@ mod tests {
         assert_eq!(v.set_real(Var::Gain, 2.0).unwrap(), Changed::Parameter);
         assert_eq!(v.set_real(Var::U, 0.5).unwrap(), Changed::Input);
         assert!(matches!(v.get_real(Var::Y).unwrap(), Got::Computed(())));
+        assert!(matches!(v.get_real(Var::Twice).unwrap(), Got::Stored(4.0)), "twice the gain");
+        assert!(matches!(v.set_real(Var::Twice, 1.0), Err(HomeError::NoSuchValue { var: Var::Twice, .. })));
         assert!(matches!(v.set_real(Var::Y, 1.0), Err(HomeError::NoSuchValue { var: Var::Y, .. })));
         let refused = v.set_integer(Var::Mode, 3).unwrap_err();
         assert_eq!(refused.to_string(), "Mode = 3 names no value of the variable");
