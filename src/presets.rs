@@ -3,9 +3,9 @@
 //! FMU are applied by the master (`scripts/main.py --scenario paper_fit`).
 
 use crate::error::ScreenError;
-use crate::homes::{home, Home};
+use crate::homes::Values;
 use crate::variables::DESCRIPTION;
-use screen_model::Params;
+use fmi2_export::{Home, Table};
 
 const TABLE: &str = include_str!("../data/presets.csv");
 
@@ -13,7 +13,7 @@ const TABLE: &str = include_str!("../data/presets.csv");
 pub const NAMES: [&str; 1] = ["paper_fit"];
 
 /// A screen parameter's field and the preset's value for it.
-type Row = (fn(&mut Params) -> &mut f64, f64);
+type Row = (fn(&mut Values) -> &mut f64, f64);
 
 /// The screen's rows of every preset, each with its preset's name.
 fn screen_rows() -> Result<Vec<(&'static str, Row)>, ScreenError> {
@@ -26,8 +26,8 @@ fn screen_rows() -> Result<Vec<(&'static str, Row)>, ScreenError> {
         if fmu != "screen" {
             continue;
         }
-        let field = DESCRIPTION.variables.iter().find(|v| v.name == parameter).map(|v| home(v.var));
-        let (Some(Home::Param(field)), Ok(value)) = (field, value.trim().parse::<f64>()) else {
+        let field = DESCRIPTION.variables.iter().find(|v| v.name == parameter).map(|v| Values::home(v.var));
+        let (Some(Home::Real(field)), Ok(value)) = (field, value.trim().parse::<f64>()) else {
             return Err(bad(line));
         };
         rows.push((preset, (field, value)));
@@ -35,18 +35,14 @@ fn screen_rows() -> Result<Vec<(&'static str, Row)>, ScreenError> {
     Ok(rows)
 }
 
-/// A preset code read back (from an FMU state): one of the codes `apply` takes.
-pub fn code(value: u32) -> Result<i32, ScreenError> {
-    usize::try_from(value)
-        .ok()
-        .filter(|&i| i <= NAMES.len())
-        .map(|i| i as i32)
-        .ok_or_else(|| ScreenError::Preset(format!("preset = {value} names no preset")))
+/// Whether `code` names a preset (0: the defaults).
+pub fn known(code: i32) -> bool {
+    usize::try_from(code).is_ok_and(|i| i <= NAMES.len())
 }
 
 /// Sets the parameters the presets cover to preset `code`'s values (0: to the defaults), and
 /// says what it set.
-pub fn apply(code: i32, params: &mut Params) -> Result<String, ScreenError> {
+pub fn apply(code: i32, values: &mut Values) -> Result<String, ScreenError> {
     let name = match code {
         0 => "the defaults",
         _ => usize::try_from(code - 1).ok().and_then(|i| NAMES.get(i)).copied().ok_or_else(|| {
@@ -54,13 +50,13 @@ pub fn apply(code: i32, params: &mut Params) -> Result<String, ScreenError> {
         })?,
     };
     let rows = screen_rows()?;
-    let mut defaults = Params::default();
+    let mut defaults = Values::default();
     for (_, (field, _)) in &rows {
-        *field(params) = *field(&mut defaults);
+        *field(values) = *field(&mut defaults);
     }
     let mut set = 0;
     for (_, (field, value)) in rows.iter().filter(|(preset, _)| *preset == name) {
-        *field(params) = *value;
+        *field(values) = *value;
         set += 1;
     }
     Ok(format!("preset {code} ({name}): {set} of the {} preset parameters set from data/presets.csv", rows.len()))
@@ -77,13 +73,14 @@ mod tests {
         let rows = screen_rows().unwrap();
         for (code, name) in (1..).zip(NAMES) {
             assert!(rows.iter().any(|(preset, _)| *preset == name), "{name} has no screen rows");
-            let mut p = Params::default();
-            apply(code, &mut p).unwrap();
-            assert_ne!(p, Params::default(), "{name}");
-            apply(0, &mut p).unwrap();
-            assert_eq!(p, Params::default(), "{name}");
+            let mut v = Values::default();
+            apply(code, &mut v).unwrap();
+            assert_ne!(v, Values::default(), "{name}");
+            apply(0, &mut v).unwrap();
+            assert_eq!(v, Values::default(), "{name}");
         }
-        assert!(apply(NAMES.len() as i32 + 1, &mut Params::default()).is_err());
-        assert!(apply(-1, &mut Params::default()).is_err());
+        assert!(!known(NAMES.len() as i32 + 1));
+        assert!(!known(-1));
+        assert!(apply(NAMES.len() as i32 + 1, &mut Values::default()).is_err());
     }
 }
