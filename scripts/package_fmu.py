@@ -56,14 +56,23 @@ def variable_rows(root, causalities):
     return "\n".join(rows)
 
 
+def variable_table(title, rows):
+    header = "".join(f"<th>{c}</th>" for c in ("name", "causality", "start", "unit", "description"))
+    return f"<h2>{title}</h2>\n<table>\n<tr>{header}</tr>\n{rows}\n</table>"
+
+
 def documentation(model, description_xml):
-    template = Path("docs/fmu") / f"{model}.html"
+    """docs/fmu/page.html around the model's own docs/fmu/<model>.html, with its GUID and the
+    tables of its variables from the modelDescription."""
     root = ET.fromstring(description_xml)
-    page = template.read_text()
-    page = page.replace("@GUID@", html.escape(root.get("guid")))
-    page = page.replace("@INTERFACE@", variable_rows(root, {"input", "output"}))
-    page = page.replace("@PARAMETERS@", variable_rows(root, {"parameter"}))
-    return page
+    tables = [
+        variable_table("Interface", variable_rows(root, {"input", "output"})),
+        variable_table("Parameters", variable_rows(root, {"parameter"})),
+    ]
+    body = (Path("docs/fmu") / f"{model}.html").read_text().rstrip("\n")
+    body = body.replace("@GUID@", html.escape(root.get("guid"))).replace("@VARIABLES@", "\n\n".join(tables))
+    page = (Path("docs/fmu") / "page.html").read_text()
+    return page.replace("@MODEL@", html.escape(model)).replace("@BODY@", body)
 
 
 def main(model, output, *messages):
