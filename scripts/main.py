@@ -14,9 +14,10 @@ extrapolated by the FMUs' output derivatives (--hold: a zero-order hold instead)
 Scenarios by name: default (11 kg, feed 0.2), soft-start (V/f ramp over 4 s), braked-stop (DC
 injection 40 V for 10 s after switch-off), the paper's ten cases paper-<m_n>-<feed>, e.g.
 paper-20-0.3, and paper_fit: the screen's preset of that name with the Kloss drive and the drive
-constants it was fitted with (data/presets.csv; docs/paper-reproduction.md). A scenario file is JSON: {"screen": {start values}, "motor": {start values},
-"stop": seconds}; its values override the options. For soft-start and braked-stop the summary
-also runs direct-on-line with free coasting and compares the resonance maxima.
+constants it was fitted with (data/presets.csv; docs/paper-reproduction.md). A scenario file is
+JSON: {"screen": {start values}, "motor": {start values}, "stop": seconds}; its values override
+the options. For soft-start and braked-stop the summary also runs direct-on-line with free
+coasting and compares the resonance maxima.
 """
 
 import argparse
@@ -33,6 +34,7 @@ import measure
 import paper_cases
 import paper_data
 import plotting
+from reproduction import preset
 
 ROOT = Path(__file__).resolve().parent.parent
 FMU = ROOT / "target" / "fmu"
@@ -50,10 +52,8 @@ PRESETS = {"paper_fit": 1}
 
 def preset_scenario(name):
     """A preset: the screen's code, and the Kloss drive with the preset's motor rows."""
-    with open(ROOT / "data" / "presets.csv", newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["preset"] == name]
-    motor = {r["parameter"]: float(r["value"]) for r in rows if r["fmu"] == "motor"}
-    return {"screen": {"preset": PRESETS[name]}, "motor": {"drive_model": MOTOR_CODES["kloss"], **motor}}
+    motor = preset.mod_of(name)["drive"]
+    return {"screen": {"preset": PRESETS[name]}, "motor": {"drive_model": master.DRIVE_MODELS["kloss"], **motor}}
 
 
 def parse(argv):

@@ -53,24 +53,17 @@ def main(argv=None):
     try:
         runner = cache.Runner(client, fmu_ref, "".join(fmu_sha), args.cache, not args.no_cache)
         ctx = Context(runner, args.reduced, fig_dir, master.defaults(copies[0]), master.defaults(copies[1]))
-        runner.run(report.plan(ctx), "cases")
-        body = report.sections(ctx)
+        body, took, later = report.sections(ctx)
         workers = (
             f"scheduler {args.scheduler}" if args.scheduler else f"local cluster of {args.workers} worker processes"
         )
         command = ".venv/bin/python scripts/reproduce.py" + (" --reduced" if args.reduced else "")
-        meta = {
-            "command": command,
-            "wall": time.perf_counter() - clock,
-            "ran": runner.ran,
-            "cached": runner.cached,
-            "workers": workers,
-            "fmu_sha": fmu_sha,
-        }
+        meta = took | {"command": command, "workers": workers, "fmu_sha": fmu_sha, "later": later}
         doc.parent.mkdir(parents=True, exist_ok=True)
         doc.write_text("\n".join(report.header(ctx, meta) + body) + "\n")
         ctx.a["meta"] = meta
-        print(f"wrote {doc} and {len(ctx.a['figures'])} figures in {fig_dir} in {meta['wall']:.0f} s", file=sys.stderr)
+        wall = time.perf_counter() - clock
+        print(f"wrote {doc} and {len(ctx.a['figures'])} figures in {fig_dir} in {wall:.0f} s", file=sys.stderr)
         return ctx.a
     finally:
         client.close()

@@ -82,12 +82,13 @@ def stroke_measures(arr, names):
 
 def transient_case(spec, fmu):
     """Start-up from rest, supply off at t_off, coasting to the first reversal of omega; the
-    start-up maxima as the screen reads them at t_off, the coasting maxima at the end."""
+    start-up maxima as the screen reads them at t_off, the coasting maxima at the end, and the
+    steady amplitudes over the 2 s before t_off."""
     t_off = float(spec["t_off"])
     record = cosimulate(fmu, spec, t_off + 120.0, t_off, stop_when_reversed_after=t_off)
     names, arr = record.names, record.array()
     at_off, end = row_at(arr, t_off), arr[-1]
-    out = {}
+    out = {q: float(at_off[names.index(q)]) for q in ("A_x", "A_y")}
     for q in ("x", "y", "alpha"):
         out[f"{q}_start_up"] = float(at_off[names.index(f"{q}_max")])
         out[f"{q}_coasting"] = float(end[names.index(f"{q}_max_since")])

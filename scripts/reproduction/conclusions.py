@@ -8,9 +8,14 @@ def plan(ctx):
     return []
 
 
+def judged(a):
+    """The verdicts by number from what the steady, transient and half-turn sections found in `a`."""
+    return {**transient_verdicts.verdicts(a), **steady_verdicts.verdicts(a)}
+
+
 def section(ctx):
     """The verdicts, recorded in ctx.a["conclusions"] by number."""
-    ctx.a["conclusions"] = {**transient_verdicts.verdicts(ctx.a), **steady_verdicts.verdicts(ctx.a)}
+    ctx.a["conclusions"] = judged(ctx.a)
     L = ["## The paper's conclusions", ""]
     for n in range(1, 8):
         verdict, text, checks = ctx.a["conclusions"][n]

@@ -52,15 +52,23 @@ def drive_sense(spec, motor_fmu):
     return float(spec.get("drive", {}).get("sense", master.defaults(motor_fmu)["sense"]))
 
 
+def drive_values(spec, motor_fmu, t_off):
+    """Motor start values of a spec: the Kloss drive switched off at `t_off`, factors on the
+    drive's defaults ("drive_scale") and overridden values ("drive", e.g. its switch-on t_on)."""
+    scaled = {name: master.defaults(motor_fmu)[name] * f for name, f in spec.get("drive_scale", {}).items()}
+    return {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.get("drive", {})}
+
+
 def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
-    """Kloss drive and screen from the rest state to `stop`, the supply off at `t_off` (from
-    when the screen's `*_max_since` count), on master.run with `options`: its Record."""
+    """Kloss drive and screen from the rest state to `stop`, the supply on at the drive's t_on
+    (default 0) and off at `t_off` (from when the screen's `*_max_since` count), on master.run
+    with `options`: its Record."""
     screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
     screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
-    motor = master.Slave(
-        motor_fmu, "motor", {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": t_off, **spec.get("drive", {})}
-    )
-    points = master.grid(stop, STEP, FINE_STEP, (0.0, t_off) + tuple(fine_from), FINE_FOR)
+    drive = drive_values(spec, motor_fmu, t_off)
+    motor = master.Slave(motor_fmu, "motor", drive)
+    switches = (0.0, t_off) + ((drive["t_on"],) if drive.get("t_on") else ())
+    points = master.grid(stop, STEP, FINE_STEP, switches + tuple(fine_from), FINE_FOR)
     try:
         return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
     finally:

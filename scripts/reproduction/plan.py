@@ -35,6 +35,16 @@ def key(spec):
     return json.dumps(spec, sort_keys=True)
 
 
+def merged(spec, mod):
+    """`spec` with each part of `mod` ("params", "scale", "drive", ...) merged into its own
+    (the spec's own values kept, as a half-turn's M_r)."""
+    out = dict(spec)
+    for part, values in mod.items():
+        if values:
+            out[part] = {**values, **spec.get(part, {})}
+    return out
+
+
 def steady_spec(m_n, feed, stop=STEADY_STOP, mod=None, trace=False):
     s = {"kind": "steady", "m_n": m_n, "feed": feed, "stop": stop, **(mod or {})}
     if trace:

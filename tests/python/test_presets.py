@@ -2,15 +2,10 @@
 sets the rows of data/presets.csv, and the feed's offset d0 rocks the body in start-up (the
 section "What sets the start-up maxima" of docs/paper-reproduction.md)."""
 
-import sys
-
 import pytest
-from conftest import ROOT
 
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(ROOT / "scripts"))
-import master  # noqa: E402
-from scripts.reproduction import fit, maxima  # noqa: E402
+import master
+from reproduction import cases, maxima_cases, preset
 
 
 def read(path, start, names):
@@ -29,24 +24,23 @@ def test_j_cn_follows_the_unbalance_and_the_rotor(fmu_path):
 
 
 def test_preset_sets_its_rows_and_zero_the_defaults(fmu_path):
-    rows = fit.move(fit.preset_values())["params"]
+    rows = preset.mod_of()["params"]
     assert rows, "paper_fit has no screen rows"
     fitted = read(fmu_path, {"preset": 1}, list(rows))
     restored = read(fmu_path, {"d0": 0.1, "preset": 0}, list(rows))
     for name, value in rows.items():
         assert fitted[name] == pytest.approx(value, rel=1e-12), name
-        assert restored[name] == pytest.approx(maxima.rc.default(fmu_path, name), rel=1e-12), name
+        assert restored[name] == pytest.approx(master.defaults(fmu_path)[name], rel=1e-12), name
         assert fitted[name] != restored[name], name
 
 
-def test_the_feed_off_the_mass_centre_rocks_the_body(fmu_path):
+def test_the_feed_off_the_mass_centre_rocks_the_body(fmu_path, motor_path):
     """With 30 % feed at 11 kg, the feed 0.3 m towards the feed end raises alpha's start-up
     maximum by more than half (the section's table: +85 %); without feed d0 changes nothing."""
-    fmus = (fmu_path, str(ROOT / "target" / "fmu" / "InductionMotor.fmu"))
     alpha = {}
     for feed in (0.001, 0.3):
         for d0 in (0.0, 0.3):
-            case = maxima.spec(11.0, feed, 0, {"params": {"d0": d0}})
-            alpha[(feed, d0)] = maxima.run_case(case, fmus)["alpha_start"]
+            case = maxima_cases.spec(11.0, feed, 0, {"params": {"d0": d0}})
+            alpha[(feed, d0)] = cases.run_task(case, (fmu_path, motor_path))["alpha_start_up"]
     assert alpha[(0.3, 0.3)] > 1.5 * alpha[(0.3, 0.0)]
     assert alpha[(0.001, 0.3)] == pytest.approx(alpha[(0.001, 0.0)], rel=0.02)
