@@ -1,7 +1,9 @@
 """Reproduces the paper through the SuspendedScreen FMU (fmpy, the InductionMotor FMU's Kloss
 drive in the loop, on scripts/master.py): its
 ten steady cases, Tables 1-3, its conclusions 1-7, a sensitivity study of the parameters the
-paper does not give and a least-squares calibration of a few of them. The cases run in
+paper does not give and a least-squares calibration of a few of them; then, each timed on its
+own, what sets the start-up maxima, the preset paper_fit (data/presets.csv, fitted by
+scripts/fit_preset.py) against Tables 1-2 and the conclusions judged with it. The cases run in
 parallel on Dask (a local cluster of processes unless --scheduler names one), with a progress
 bar; results are cached per case (keyed by the case and the FMUs' hashes) under out/.
 Writes docs/paper-reproduction.md and its figures in docs/figures/ (the package

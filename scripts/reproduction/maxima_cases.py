@@ -77,6 +77,11 @@ def stats(results, m_n, feed, members, move=None, quantities=QUANTITIES):
     }
 
 
+def unit(q):
+    """The report's unit of a quantity over SI: mm and mrad, the coasting time in s."""
+    return 1.0 if q == "t_coast" else 1e3
+
+
 def paper_value(m_n, feed, q):
     table, column = PAPER_INDEX[q]
     return paper.TRANSIENT[m_n][feed][table][column]

@@ -1,6 +1,6 @@
 """The tables of the section "What sets the start-up maxima" from its analysis (`maxima`)."""
 
-from reproduction.maxima_cases import GIVEN, QUANTITIES, paper_value
+from reproduction.maxima_cases import GIVEN, QUANTITIES, paper_value, unit
 from reproduction.maxima_findings import FED, FEEDLESS, alpha_growth, nearest, unbalances
 
 HEADS = ["x start", "y start", "α start", "x coast", "y coast", "α coast", "T coast"]
@@ -19,34 +19,37 @@ def head(*first):
     return ["| " + " | ".join(cols) + " |", "|---" * len(cols) + "|"]
 
 
+def intro(text, *first):
+    return ["", text, ""] + head(*first)
+
+
+def case_rows(a, cell):
+    """One row per case of the defaults' ensemble: cell(case, quantity, mean, sd) per quantity."""
+    return [
+        f"| {case_label(*c)} | " + " | ".join(cell(c, q, *a["base"][c][q]) for q in QUANTITIES) + " |"
+        for c in a["cases"]
+    ]
+
+
 def tables(a):
     """The defaults' ensemble, its scatter, each move's changes, the nearest moves, alpha's growth."""
-    L = ["", "The defaults, mean ± standard deviation over the ensemble, against the paper (mm, mrad, s):", ""]
-    L += head("case")
-    for m, f in a["cases"]:
-        cells = []
-        for q in QUANTITIES:
-            mean, sd = a["base"][(m, f)][q]
-            scale = 1.0 if q == "t_coast" else 1e3
-            cells.append(f"{scale * mean:.3g} ± {scale * sd:.2g} ({scale * paper_value(m, f, q):.3g})")
-        L.append(f"| {case_label(m, f)} | " + " | ".join(cells) + " |")
-    L += [
-        "",
+    L = intro("The defaults, mean ± standard deviation over the ensemble, against the paper (mm, mrad, s):", "case")
+    L += case_rows(
+        a, lambda c, q, mean, sd: f"{unit(q) * mean:.3g} ± {unit(q) * sd:.2g} ({unit(q) * paper_value(*c, q):.3g})"
+    )
+    L += intro(
         "Relative scatter (standard deviation over mean) of the defaults' ensemble: a change smaller than this is "
         "noise.",
-        "",
-    ]
-    L += head("case")
-    for m, f in a["cases"]:
-        cells = [f"{100 * sd / mean:.1f} %" for mean, sd in (a["base"][(m, f)][q] for q in QUANTITIES)]
-        L.append(f"| {case_label(m, f)} | " + " | ".join(cells) + " |")
-    L += [
-        "",
+        "case",
+    )
+    L += case_rows(a, lambda c, q, mean, sd: f"{100 * sd / mean:.1f} %")
+    L += intro(
         "Change of each quantity's ensemble mean when one parameter moves to the low / high end of its range "
         "(parameters the paper gives are marked *given*):",
-        "",
-    ]
-    L += head("parameter", "range", "case")
+        "parameter",
+        "range",
+        "case",
+    )
     for name, span, rel in a["changes"]:
         label = f"{name} (given)" if name in GIVEN else name
         for m, f in a["cases"]:

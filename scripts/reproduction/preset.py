@@ -7,7 +7,7 @@ import csv
 from pathlib import Path
 
 import paper_data as paper
-from reproduction.maxima_cases import MAXIMA, QUANTITIES, STEADY, paper_value, spec, stats
+from reproduction.maxima_cases import MAXIMA, QUANTITIES, STEADY, paper_value, spec, stats, unit
 
 PRESETS = Path(__file__).resolve().parents[2] / "data" / "presets.csv"
 PRESET = "paper_fit"
@@ -77,7 +77,7 @@ def table(models, heads):
     L = ["| case | quantity | paper | " + " | ".join(labels) + " |", "|---" * (3 + len(labels)) + "|"]
     for c in next(iter(models.values())):
         for q in heads:
-            ref, scale = paper_targets(*c)[q], 1.0 if q == "t_coast" else 1e3
+            ref, scale = paper_targets(*c)[q], unit(q)
             cells = [
                 f"{scale * models[label][c][q][0]:.3g} ({100 * (models[label][c][q][0] / ref - 1):+.0f} %)"
                 for label in labels
