@@ -62,7 +62,7 @@ def main(argv=None):
         command = ".venv/bin/python scripts/reproduce.py" + (" --reduced" if args.reduced else "")
         meta = took | {"command": command, "workers": workers, "fmu_sha": fmu_sha, "later": later}
         doc.parent.mkdir(parents=True, exist_ok=True)
-        doc.write_text("\n".join(report.header(ctx, meta) + body) + "\n")
+        doc.write_text("\n".join(report.header(ctx, meta) + body).rstrip("\n") + "\n")
         ctx.a["meta"] = meta
         wall = time.perf_counter() - clock
         print(f"wrote {doc} and {len(ctx.a['figures'])} figures in {fig_dir} in {wall:.0f} s", file=sys.stderr)

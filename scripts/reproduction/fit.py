@@ -48,7 +48,7 @@ def values(u):
     out = {}
     for (name, _, x0, kind, scale, (lo, hi)), ui in zip(FITTED, u):
         x = x0 * math.exp(ui * scale) if kind == "log" else x0 + ui * scale
-        out[name] = min(max(x, lo), hi)
+        out[name] = float(min(max(x, lo), hi))
     return out
 
 
