@@ -22,6 +22,9 @@ WORKER_MODULES = [
     "reproduction/cosim.py",
     "reproduction/cases.py",
 ]
+# The form of the cases' results, part of their cache key: a change of what a kind returns (the
+# transients' steady amplitudes A_x, A_y: 2) leaves the older entries unread.
+RESULTS_FORM = "2"
 # The order the cases are submitted in, by kind.
 ORDER = {"transient": 0, "half_turn": 1, "half_turn_trial": 2, "steady": 3}
 
@@ -37,7 +40,7 @@ class Runner:
         self.cached = 0
 
     def _path(self, k):
-        return self.cache_dir / (hashlib.sha256((self.fmu_sha + k).encode()).hexdigest()[:24] + ".pkl")
+        return self.cache_dir / (hashlib.sha256((RESULTS_FORM + self.fmu_sha + k).encode()).hexdigest()[:24] + ".pkl")
 
     def run(self, specs, desc):
         from distributed import as_completed
