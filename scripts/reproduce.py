@@ -1,7 +1,9 @@
 """Reproduces the paper through the SuspendedScreen FMU (fmpy, the InductionMotor FMU's Kloss
 drive in the loop, on scripts/master.py): its
 ten steady cases, Tables 1-3, its conclusions 1-7, a sensitivity study of the parameters the
-paper does not give and a least-squares calibration of a few of them. The cases run in
+paper does not give and a least-squares calibration of a few of them; then, each timed on its
+own, what sets the start-up maxima, the preset paper_fit (data/presets.csv, fitted by
+scripts/fit_preset.py) against Tables 1-2 and the conclusions judged with it. The cases run in
 parallel on Dask (a local cluster of processes unless --scheduler names one), with a progress
 bar; results are cached per case (keyed by the case and the FMUs' hashes) under out/.
 Writes docs/paper-reproduction.md and its figures in docs/figures/ (the package
@@ -53,24 +55,17 @@ def main(argv=None):
     try:
         runner = cache.Runner(client, fmu_ref, "".join(fmu_sha), args.cache, not args.no_cache)
         ctx = Context(runner, args.reduced, fig_dir, master.defaults(copies[0]), master.defaults(copies[1]))
-        runner.run(report.plan(ctx), "cases")
-        body = report.sections(ctx)
+        body, took, later = report.sections(ctx)
         workers = (
             f"scheduler {args.scheduler}" if args.scheduler else f"local cluster of {args.workers} worker processes"
         )
         command = ".venv/bin/python scripts/reproduce.py" + (" --reduced" if args.reduced else "")
-        meta = {
-            "command": command,
-            "wall": time.perf_counter() - clock,
-            "ran": runner.ran,
-            "cached": runner.cached,
-            "workers": workers,
-            "fmu_sha": fmu_sha,
-        }
+        meta = took | {"command": command, "workers": workers, "fmu_sha": fmu_sha, "later": later}
         doc.parent.mkdir(parents=True, exist_ok=True)
-        doc.write_text("\n".join(report.header(ctx, meta) + body) + "\n")
+        doc.write_text("\n".join(report.header(ctx, meta) + body).rstrip("\n") + "\n")
         ctx.a["meta"] = meta
-        print(f"wrote {doc} and {len(ctx.a['figures'])} figures in {fig_dir} in {meta['wall']:.0f} s", file=sys.stderr)
+        wall = time.perf_counter() - clock
+        print(f"wrote {doc} and {len(ctx.a['figures'])} figures in {fig_dir} in {wall:.0f} s", file=sys.stderr)
         return ctx.a
     finally:
         client.close()
