@@ -43,12 +43,10 @@ pub fn known(code: i32) -> bool {
 /// Sets the parameters the presets cover to preset `code`'s values (0: to the defaults), and
 /// says what it set.
 pub fn apply(code: i32, values: &mut Values) -> Result<String, ScreenError> {
-    let name = match code {
-        0 => "the defaults",
-        _ => usize::try_from(code - 1).ok().and_then(|i| NAMES.get(i)).copied().ok_or_else(|| {
-            ScreenError::Preset(format!("preset = {code} names no preset (0: the defaults, 1: paper_fit)"))
-        })?,
-    };
+    if !known(code) {
+        return Err(ScreenError::Preset(format!("preset = {code} names no preset (0: the defaults, 1: paper_fit)")));
+    }
+    let name = if code == 0 { "the defaults" } else { NAMES[code as usize - 1] };
     let rows = screen_rows()?;
     let mut defaults = Values::default();
     for (_, (field, _)) in &rows {
