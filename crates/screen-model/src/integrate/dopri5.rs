@@ -144,32 +144,27 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         // The step's start, kept for the continuous extension.
         self.dense[0] = *y;
         for s in 1..7 {
-            // Σ a_sr·k_r summed over r for all components at once (the loop over components
-            // innermost, so that it vectorizes), then y + h·Σ.
             let (done, later) = self.k.split_at_mut(s);
-            self.stage = [0.0; N];
-            for (a, k) in A[s][..s].iter().zip(done.iter()) {
-                axpy(&mut self.stage, *a, k);
+            // The last stage is the step's end, the solution itself.
+            let value = if s == 6 { &mut self.y_new } else { &mut self.stage };
+            match s {
+                1 => stage_value::<N, 1>(value, y, h, &A[1], done),
+                2 => stage_value::<N, 2>(value, y, h, &A[2], done),
+                3 => stage_value::<N, 3>(value, y, h, &A[3], done),
+                4 => stage_value::<N, 4>(value, y, h, &A[4], done),
+                5 => stage_value::<N, 5>(value, y, h, &A[5], done),
+                _ => stage_value::<N, 6>(value, y, h, &A[6], done),
             }
-            for (st, y0) in self.stage.iter_mut().zip(y) {
-                *st = y0 + h * *st;
-            }
-            if s == 6 {
-                self.y_new = self.stage;
-            }
-            sys.eval(t + C[s] * h, &self.stage, modes, &mut later[0], &mut self.g[s]);
+            sys.eval(t + C[s] * h, value, modes, &mut later[0], &mut self.g[s]);
         }
         self.stats.rhs_evals += 6;
-        let mut e = [0.0; N];
-        for (w, k) in E.iter().zip(&self.k) {
-            axpy(&mut e, *w, k);
-        }
         let scale = sys.error_scale();
         let mut err: f64 = 0.0;
         for i in 0..N {
-            if scale[i] > 0.0 {
-                err = err.max((e[i] * h).abs() / (self.tolerance * scale[i]));
-            }
+            let e = E.iter().zip(&self.k).fold(0.0, |acc, (w, k)| acc + w * k[i]);
+            let v = if scale[i] > 0.0 { (e * h).abs() / (self.tolerance * scale[i]) } else { 0.0 };
+            // Not `max`: the same choice, in a form that vectorizes (a NaN is passed over).
+            err = if v > err { v } else { err };
         }
         err
     }
@@ -285,10 +280,13 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
     }
 }
 
-/// `acc += a·k`, component by component.
-fn axpy<const N: usize>(acc: &mut [f64; N], a: f64, k: &[f64; N]) {
-    for (s, k) in acc.iter_mut().zip(k) {
-        *s += a * k;
+/// The stage value `y + h·Σ a_r·k_r`, summed over the `S` earlier stages for each component
+/// with the components in the outer loop, so that it vectorizes and writes `out` once.
+fn stage_value<const N: usize, const S: usize>(out: &mut [f64; N], y: &[f64; N], h: f64, a: &[f64; 6], k: &[[f64; N]]) {
+    let (a, k): (&[f64; S], &[[f64; N]; S]) = (a[..S].try_into().unwrap(), k[..S].try_into().unwrap());
+    for i in 0..N {
+        let sum = a.iter().zip(k).fold(0.0, |acc, (a, k)| acc + a * k[i]);
+        out[i] = y[i] + h * sum;
     }
 }
 

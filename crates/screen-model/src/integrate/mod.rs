@@ -66,8 +66,10 @@ pub struct Stats {
     pub probes: u64,
 }
 
+/// Some switching function is not positive (a NaN is none): the least of them, in a form that
+/// vectorizes.
 pub(crate) fn first_hit<const G: usize>(g: &[f64; G]) -> bool {
-    g.iter().any(|&v| v <= 0.0)
+    g.iter().fold(f64::INFINITY, |m, &v| if v < m { v } else { m }) <= 0.0
 }
 
 pub(crate) fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
