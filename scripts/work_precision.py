@@ -21,11 +21,11 @@ def main():
     print(out)
     fig, axes = plotting.pyplot().subplots(1, 2, figsize=(11, 4.5), sharey=True)
     for ax, feed in zip(axes, ["0.001", "0.4"]):
-        for method, marker in [("events", "o"), ("rk4", "s")]:
-            sel = [r for r in rows if r["feed"] == feed and r["method"] == method]
+        for method, step, marker in [("events", "0.001", "o"), ("events", "0.01", "^"), ("rk4", "0.001", "s")]:
+            sel = [r for r in rows if r["feed"] == feed and r["method"] == method and r["step_s"] == step]
             cost = [float(r["rhs_per_second"]) for r in sel]
             error = [max(float(r["max_body_error_m"]), 1e-13) for r in sel]
-            ax.loglog(cost, error, marker=marker, label=method)
+            ax.loglog(cost, error, marker=marker, label=f"{method}, {1e3 * float(step):g}-ms steps")
             for r, c, e in zip(sel, cost, error):
                 ax.annotate(r["setting"].split()[-1], (c, e), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_title(f"feed {feed}: 0.2 s after 8 s of start-up")

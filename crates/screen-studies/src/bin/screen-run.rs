@@ -223,8 +223,8 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// A run of the work-precision study: the body's `(x, y)` every millisecond, the wall time per
-/// simulated second (median of three) and the right-hand sides per simulated second.
+/// A run of the work-precision study: the body's `(x, y)` at every communication point, the
+/// wall time per simulated second (median of three) and the right-hand sides per simulated second.
 struct Run {
     trajectory: Vec<[f64; 2]>,
     wall: f64,
@@ -236,6 +236,7 @@ fn trajectory(
     settings: Settings,
     drive: &dyn Fn(f64) -> f64,
     window: f64,
+    step: f64,
 ) -> Result<Run, Box<dyn std::error::Error>> {
     let mut walls = Vec::new();
     let mut out = Vec::new();
@@ -244,8 +245,8 @@ fn trajectory(
         let mut sim = start.with_settings(settings)?;
         out.clear();
         let clock = Instant::now();
-        for _ in 0..(window / 1e-3).round() as usize {
-            sim.step_driven(1e-3, |_, w| drive(w))?;
+        for _ in 0..(window / step).round() as usize {
+            sim.step_driven(step, |_, w| drive(w))?;
             out.push([sim.state()[state::X], sim.state()[state::Y]]);
         }
         walls.push(clock.elapsed().as_secs_f64() / window);
@@ -256,25 +257,34 @@ fn trajectory(
 }
 
 /// Error against a converged reference and cost, per integrator setting, for a light and a
-/// heavy feed: 0.2 s of steady operation after 8 s of start-up, 1-ms communication steps.
+/// heavy feed: 0.2 s of steady operation after 8 s of start-up. The event integrator at 1-ms and
+/// at 10-ms communication steps (a step ends an internal step, so the longer one lets the
+/// integrator take its largest), RK4 at 1 ms.
 fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
+    const WINDOW: f64 = 0.2;
     let reference_settings = Settings { tolerance: 1e-10, max_step: 2e-4, ..Settings::default() };
-    let configs: Vec<(String, Settings)> = [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
-        .iter()
-        .map(|&t| (format!("events tol {t:e}"), Settings { tolerance: t, ..Settings::default() }))
-        .chain([2e-5, 1e-5, 4e-6, 2e-6, 1e-6].iter().map(|&h| (format!("rk4 h {h:e}"), Settings::rk4(h))))
-        .collect();
-    println!("feed,method,setting,rhs_per_second,real_time_factor,max_body_error_m");
+    let events = |step: f64| {
+        [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
+            .map(|t| (format!("events tol {t:e}"), Settings { tolerance: t, ..Settings::default() }, step))
+    };
+    let rk4 = [2e-5, 1e-5, 4e-6, 2e-6, 1e-6].map(|h| (format!("rk4 h {h:e}"), Settings::rk4(h), 1e-3));
+    println!("feed,method,setting,step_s,rhs_per_second,real_time_factor,max_body_error_m");
     for feed in [0.001, 0.4] {
         let p = Params { feed_ratio: feed, ..machine };
         let mut start = Simulator::new(p, Settings::default())?;
         start.step_driven(8.0, |_, w| drive(w))?;
-        let reference = trajectory(&start, reference_settings, drive, 0.2)?.trajectory;
-        for (name, settings) in &configs {
-            let Run { trajectory: run, wall, rhs } = trajectory(&start, *settings, drive, 0.2)?;
-            let error = run.iter().zip(&reference).map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1])).fold(0.0, f64::max);
-            let (method, setting) = name.split_once(' ').unwrap_or((name, ""));
-            println!("{feed},{method},{setting},{rhs:.0},{:.1},{error:.3e}", 1.0 / wall);
+        let reference = trajectory(&start, reference_settings, drive, WINDOW, 1e-3)?.trajectory;
+        for (name, settings, step) in events(1e-3).into_iter().chain(events(1e-2)).chain(rk4.clone()) {
+            let Run { trajectory: run, wall, rhs } = trajectory(&start, settings, drive, WINDOW, step)?;
+            // The reference every millisecond, the run at its own communication points.
+            let every = (step / 1e-3).round() as usize;
+            let error = run
+                .iter()
+                .zip(reference.iter().skip(every - 1).step_by(every))
+                .map(|(a, b)| (a[0] - b[0]).hypot(a[1] - b[1]))
+                .fold(0.0, f64::max);
+            let (method, setting) = name.split_once(' ').unwrap_or((&name, ""));
+            println!("{feed},{method},{setting},{step},{rhs:.0},{:.1},{error:.3e}", 1.0 / wall);
         }
     }
     Ok(())
