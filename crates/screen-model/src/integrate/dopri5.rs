@@ -105,7 +105,7 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
             if err.is_nan() || err > 1.0 {
                 // Also for a NaN error: shrink and retry, until the step is too small. The first
                 // step after an event may be far too long for the new mode (a landing element's
-                // contact gives errors of 1e2–1e5): allow a cut of ten, so that one retry does.
+                // stiff contact): allow a cut of ten, so that one retry does.
                 let factor = if err.is_finite() { (0.9 * err.powf(-0.2)).max(0.1) } else { 0.1 };
                 self.h = h * factor;
                 self.stats.rejected += 1;
