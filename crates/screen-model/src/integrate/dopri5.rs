@@ -206,34 +206,31 @@ impl<const N: usize, const G: usize> Dopri5<N, G> {
         let mut tb = tb?;
         let mut gb = self.probe_g;
         let mut at_b = self.probe;
-        // Illinois: the secant on the earliest crossing, with the value kept at an end that
-        // stays twice halved, so that the bracket shrinks from both sides.
+        // Anderson–Björck: the secant on the earliest crossing; the value kept at the end that
+        // stays is scaled by 1 − g_new/g_replaced (halved where that is not positive), so that
+        // the bracket shrinks from both sides.
         let (mut scale_a, mut scale_b) = (1.0, 1.0);
-        let mut side = 0i8;
         while (tb - ta) * h > EVENT_WIDTH {
-            let mut tm = tb;
+            let (mut tm, mut earliest) = (tb, 0);
             for k in 0..G {
                 if gb[k] <= 0.0 && ga[k] > 0.0 {
                     let (a, b) = (ga[k] * scale_a, gb[k] * scale_b);
-                    tm = tm.min(ta + (tb - ta) * a / (a - b));
+                    let root = ta + (tb - ta) * a / (a - b);
+                    if root < tm {
+                        (tm, earliest) = (root, k);
+                    }
                 }
             }
             let width = tb - ta;
             tm = tm.clamp(ta + 1e-6 * width, tb - 1e-6 * width);
             self.probe_at(sys, t, h, tm, modes, forced);
+            let g_new = self.probe_g[earliest];
             if first_hit(&self.probe_g) {
-                tb = tm;
-                gb = self.probe_g;
-                at_b = self.probe;
-                scale_b = 1.0;
-                scale_a = if side < 0 { 0.5 * scale_a } else { 1.0 };
-                side = -1;
+                scale_a *= anderson_bjorck(g_new, gb[earliest] * scale_b);
+                (tb, gb, at_b, scale_b) = (tm, self.probe_g, self.probe, 1.0);
             } else {
-                ta = tm;
-                ga = self.probe_g;
-                scale_a = 1.0;
-                scale_b = if side > 0 { 0.5 * scale_b } else { 1.0 };
-                side = 1;
+                scale_b *= anderson_bjorck(g_new, ga[earliest] * scale_a);
+                (ta, ga, scale_a) = (tm, self.probe_g, 1.0);
             }
         }
         (self.probe, self.probe_g) = (at_b, gb);
@@ -289,6 +286,17 @@ fn stage_value<const N: usize, const S: usize>(out: &mut [f64; N], y: &[f64; N],
     for i in 0..N {
         let sum = a.iter().zip(k).fold(0.0, |acc, (a, k)| acc + a * k[i]);
         out[i] = y[i] + h * sum;
+    }
+}
+
+/// The factor of Anderson–Björck for the value kept at a bracket's end, from the new value and
+/// the (scaled) value it replaces on the other end.
+fn anderson_bjorck(g_new: f64, g_replaced: f64) -> f64 {
+    let m = 1.0 - g_new / g_replaced;
+    if m > 0.0 {
+        m.max(0.1)
+    } else {
+        0.5
     }
 }
 
