@@ -60,35 +60,47 @@ pub fn b_vector(model: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads)
     )
 }
 
-/// Solves `a·x = b` by elimination without pivoting: `a` is the mass matrix (symmetric,
-/// positive definite) plus the feed's smaller added-mass and friction terms. `None` when a
-/// pivot is not clearly positive, for the caller to fall back on a pivoting solver.
-pub fn solve_unpivoted(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64>> {
-    let mut u = *a;
-    let mut x = *b;
-    for k in 0..4 {
-        let pivot = u[(k, k)];
-        if pivot.is_nan() || pivot <= 1e-12 * a[(k, k)].abs().max(1e-300) {
-            return None;
-        }
-        let inv = 1.0 / pivot;
-        for r in k + 1..4 {
-            let f = u[(r, k)] * inv;
-            for c in k + 1..4 {
-                u[(r, c)] -= f * u[(k, c)];
+/// Solves `a·x = b` by cofactors: `a` is the mass matrix (symmetric, positive definite) plus
+/// the feed's smaller added-mass and friction terms, so its determinant is clearly positive and
+/// the solution needs one division, not a chain of pivots each waiting on the last. `None`
+/// when the determinant is not clearly positive (below 1e-12 of the product of the diagonal,
+/// its bound for a positive definite matrix), for the caller to fall back on a pivoting solver.
+pub fn solve_cofactors(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64>> {
+    // Of rows r, r + 1.
+    let minors = |r: usize| {
+        let mut out: Minors = [[0.0; 4]; 4];
+        for c0 in 0..4 {
+            for c1 in c0 + 1..4 {
+                out[c0][c1] = a[(r, c0)] * a[(r + 1, c1)] - a[(r + 1, c0)] * a[(r, c1)];
             }
-            x[r] -= f * x[k];
         }
+        out
+    };
+    let (top, bottom) = (minors(0), minors(2));
+    let det = top[0][1] * bottom[2][3] - top[0][2] * bottom[1][3] + top[0][3] * bottom[1][2] + top[1][2] * bottom[0][3]
+        - top[1][3] * bottom[0][2]
+        + top[2][3] * bottom[0][1];
+    let bound = a[(0, 0)] * a[(1, 1)] * a[(2, 2)] * a[(3, 3)];
+    if det.is_nan() || det <= 1e-12 * bound.abs() {
+        return None;
     }
-    for k in (0..4).rev() {
-        let mut v = x[k];
-        for c in k + 1..4 {
-            v -= u[(k, c)] * x[c];
-        }
-        x[k] = v / u[(k, k)];
-    }
-    Some(x)
+    let inv_det = 1.0 / det;
+    let x = [component::<0>, component::<1>, component::<2>, component::<3>].map(|f| f(a, b, &top, &bottom));
+    Some(Vector4::from(x).map(|v| v * inv_det))
 }
+
+/// Component `I` of `adj(a)·b`: rows 1 and 0 expanded against the minors of rows 2, 3, rows 3
+/// and 2 against those of rows 0, 1, each over the columns other than `I`.
+#[inline(always)]
+fn component<const I: usize>(a: &Matrix4<f64>, b: &Vector4<f64>, top: &Minors, bottom: &Minors) -> f64 {
+    let [c1, c2, c3] = [[1, 2, 3], [0, 2, 3], [0, 1, 3], [0, 1, 2]][I];
+    let expand = |r: usize, m: &Minors| a[(r, c1)] * m[c2][c3] - a[(r, c2)] * m[c1][c3] + a[(r, c3)] * m[c1][c2];
+    let sign = if I.is_multiple_of(2) { 1.0 } else { -1.0 };
+    sign * (expand(1, bottom) * b[0] - expand(0, bottom) * b[1] + expand(3, top) * b[2] - expand(2, top) * b[3])
+}
+
+/// 2×2 minors of two rows, by column pair `[c0][c1]`, c0 < c1.
+type Minors = [[f64; 4]; 4];
 
 /// `P_x`, `P_y`: the vibrator's interaction force on the body, recovered from eq. 2d, 2e.
 pub fn interaction_force(model: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vector4<f64>) -> [f64; 2] {
@@ -98,4 +110,31 @@ pub fn interaction_force(model: &Model, (s, c): (f64, f64), phid: f64, qdd: &Vec
         p.m_n * p.g * model.sin_beta - p.m_n * (qdd[0] + qdd[2] * p.h_o + qdd[3] * e * s + phid * phid * e * c),
         -p.m_n * p.g * model.cos_beta - p.m_n * (qdd[1] + qdd[3] * e * c - phid * phid * e * s),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::Params;
+
+    #[test]
+    fn cofactors_solve_the_loaded_mass_matrix_as_a_pivoting_solver_does() {
+        let model = Model::new(Params::throw_5_4()).unwrap();
+        let b = Vector4::new(3.0, -2000.0, 40.0, -25.0);
+        for phi in [0.0, 0.7, 2.0, 4.4] {
+            let mut a = mass_matrix(&model, f64::sin_cos(phi));
+            // The feed's added mass under two columns and a slipping layer's friction.
+            a[(1, 1)] += 20.0;
+            a[(1, 2)] += 9.0;
+            a[(2, 1)] += 9.0;
+            a[(0, 1)] += 6.0;
+            a[(2, 1)] -= 0.9;
+            let x = solve_cofactors(&a, &b).unwrap();
+            let reference = a.lu().solve(&b).unwrap();
+            assert!((x - reference).norm() < 1e-12 * reference.norm(), "phi {phi}: {x} against {reference}");
+        }
+        let mut singular = mass_matrix(&model, (0.0, 1.0));
+        singular.set_row(3, &singular.row(0).clone_owned());
+        assert_eq!(solve_cofactors(&singular, &b), None);
+    }
 }

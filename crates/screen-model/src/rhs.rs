@@ -6,7 +6,7 @@
 
 use nalgebra::{Matrix4, Matrix6, Vector4, Vector6};
 
-use crate::body::{b_vector, mass_matrix, solve_unpivoted, BodyLoads};
+use crate::body::{b_vector, mass_matrix, solve_cofactors, BodyLoads};
 use crate::feed::{Column, Layers, Lin};
 use crate::laws::contact::EPS_GAP;
 use crate::laws::{bearing, impact_force, rope, rope_tension, sgn, Bearing, Contact, Friction, Rope};
@@ -217,7 +217,7 @@ pub fn evaluate(model: &Model, y: &State, law: Law<'_>, load: &Load, dy: &mut St
     let mut qdd = if held_rope[0] || held_rope[1] {
         solve_with_held_ropes(model, &a, &b, rk, held_rope, &mut s)
     } else {
-        solve_unpivoted(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
+        solve_cofactors(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
     };
     if let Some((row, rhs)) = vibrator {
         qdd[3] = qdd[2];
