@@ -65,6 +65,7 @@ pub fn b_vector(model: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads)
 /// the solution needs one division, not a chain of pivots each waiting on the last. `None`
 /// when the determinant is not clearly positive (below 1e-12 of the product of the diagonal,
 /// its bound for a positive definite matrix), for the caller to fall back on a pivoting solver.
+#[inline]
 pub fn solve_cofactors(a: &Matrix4<f64>, b: &Vector4<f64>) -> Option<Vector4<f64>> {
     // Of rows r, r + 1.
     let minors = |r: usize| {

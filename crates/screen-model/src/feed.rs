@@ -26,23 +26,6 @@ impl Stack {
     }
 }
 
-/// The blocks of a stack from the top down, as `(lo, hi)`: bodies `lo..hi` joined by held
-/// joints, the joint under `lo` not held (or `lo` = 0); the number of blocks.
-fn blocks(held: &[bool; LAYERS]) -> ([(usize, usize); LAYERS], usize) {
-    let mut out = [(0, 0); LAYERS];
-    let (mut n, mut hi) = (0, LAYERS);
-    while hi > 0 {
-        let mut lo = hi - 1;
-        while lo > 0 && held[lo] {
-            lo -= 1;
-        }
-        out[n] = (lo, hi);
-        n += 1;
-        hi = lo;
-    }
-    (out, n)
-}
-
 /// A column normal to the riddle, solved: the force `F_c` of each contact on the element above
 /// it, `slope[c]·a + offset[c]`, with `a` the sieve's normal acceleration under the column;
 /// the elements below `on_sieve` move with the sieve, the others at `free_acc`.
@@ -56,21 +39,16 @@ pub struct Column {
 
 impl Column {
     /// Solves the column from the top: `held[c]` says contact c is stuck, `free[c]` is the force
-    /// of a contact that is not; `g_normal` is gravity's normal component.
+    /// of a contact that is not; `g_normal` is gravity's normal component. A block from `lo`
+    /// to `hi` carries on top the force of the contact under the block above, `free[hi]`.
     pub fn solve(&mut self, held: &[bool; LAYERS], free: &[f64; LAYERS], stack: &Stack, g_normal: f64) {
-        self.on_sieve = 0;
-        if *held == [true; LAYERS] {
-            // The column at rest on the sieve, the common case: one block carrying its weight.
-            for c in 0..LAYERS {
-                self.slope[c] = stack.mass[LAYERS - 1 - c];
-                self.offset[c] = self.slope[c] * g_normal;
-            }
-            self.on_sieve = LAYERS;
-            return;
-        }
+        let mut hi = LAYERS;
         let mut above = 0.0;
-        let (list, n) = blocks(held);
-        for &(lo, hi) in &list[..n] {
+        while hi > 0 {
+            let mut lo = hi - 1;
+            while lo > 0 && held[lo] {
+                lo -= 1;
+            }
             if lo == 0 && held[0] {
                 // F_c = (hi − c)·m·(a + g_n) + F_above: what the bodies above c need.
                 for c in 0..hi {
@@ -91,7 +69,9 @@ impl Column {
                 self.free_acc[c] = acc;
             }
             above = free[lo];
+            hi = lo;
         }
+        self.on_sieve = 0;
     }
 
     /// The acceleration of element c and the force under it, for the sieve's acceleration `a`.
@@ -156,8 +136,12 @@ impl Layers {
         let mut out = Layers { traction: [Lin::ZERO; LAYERS], acc: [Lin::ZERO; LAYERS] };
         let gravity = Lin { c: g_along, ..Lin::ZERO };
         let mut above = Lin::ZERO;
-        let (list, n) = blocks(held);
-        for &(lo, hi) in &list[..n] {
+        let mut hi = LAYERS;
+        while hi > 0 {
+            let mut lo = hi - 1;
+            while lo > 0 && held[lo] {
+                lo -= 1;
+            }
             let on_sieve = lo == 0 && held[0];
             let acc = if on_sieve {
                 sieve
@@ -171,6 +155,7 @@ impl Layers {
             }
             out.acc[lo..hi].fill(acc);
             above = out.traction[lo];
+            hi = lo;
         }
         out
     }
