@@ -41,6 +41,7 @@ impl Column {
     /// Solves the column from the top: `held[c]` says contact c is stuck, `free[c]` is the force
     /// of a contact that is not; `g_normal` is gravity's normal component. A block from `lo`
     /// to `hi` carries on top the force of the contact under the block above, `free[hi]`.
+    #[inline]
     pub fn solve(&mut self, held: &[bool; LAYERS], free: &[f64; LAYERS], stack: &Stack, g_normal: f64) {
         let mut hi = LAYERS;
         let mut above = 0.0;
@@ -132,6 +133,7 @@ impl Layers {
     /// Solves the layers from the top: `held[c]` says interface c sticks, `free[c]` is the
     /// traction of one that slips; `sieve` is the sieve's acceleration along the riddle,
     /// `g_along` gravity's component along the riddle.
+    #[inline]
     pub fn solve(held: &[bool; LAYERS], free: &[Lin; LAYERS], sieve: Lin, stack: &Stack, g_along: f64) -> Layers {
         let mut out = Layers { traction: [Lin::ZERO; LAYERS], acc: [Lin::ZERO; LAYERS] };
         let gravity = Lin { c: g_along, ..Lin::ZERO };
