@@ -2,6 +2,7 @@
 //! case, and one simulated second of steady operation per integrator. Each simulated-second
 //! benchmark also prints its real-time factor.
 
+use std::cell::OnceCell;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -44,30 +45,39 @@ fn steady_states(p: Params) -> Vec<(State, Modes)> {
         .collect()
 }
 
+/// The right-hand side at each state and modes of a revolution, under the modal law: kept
+/// out of line so that a profiler can count its instructions alone
+/// (`valgrind --tool=callgrind --toggle-collect='*evaluate_revolution*'`).
+#[inline(never)]
+fn evaluate_revolution(model: &Model, states: &[(State, Modes)], load: &Load, dy: &mut State, g: &mut [f64; NG]) {
+    for (y, modes) in states {
+        evaluate(model, black_box(y), Law::Modal(modes), load, dy, g);
+    }
+}
+
 /// One right-hand side in each of the ten steady cases, averaged over the states and modes of
-/// one revolution; and the literal law at the first of them.
+/// one revolution; and the literal law at the first of them. A case's states are found only
+/// when a benchmark of it runs.
 fn rhs(c: &mut Criterion) {
     let (mut dy, mut g) = ([0.0; N], [0.0; NG]);
     let load = Load { m: -20.0, q_x: 0.0, q_y: 0.0 };
     let mut group = c.benchmark_group("rhs per evaluation");
     for (name, p) in cases() {
         let model = Model::new(p).unwrap();
-        let states = steady_states(p);
-        let per_state = states.len() as u32;
+        let states = OnceCell::new();
         group.bench_function(format!("modal {name}"), |b| {
+            let states: &Vec<_> = states.get_or_init(|| steady_states(p));
             b.iter_custom(|iters| {
                 let t0 = std::time::Instant::now();
                 for _ in 0..iters {
-                    for (y, modes) in &states {
-                        evaluate(&model, black_box(y), Law::Modal(modes), &load, &mut dy, &mut g);
-                    }
+                    evaluate_revolution(&model, states, &load, &mut dy, &mut g);
                 }
-                t0.elapsed() / per_state
+                t0.elapsed() / states.len() as u32
             })
         });
         if p.feed_ratio == 0.2 {
-            let y = states[0].0;
             group.bench_function(format!("literal {name}"), |b| {
+                let y = states.get_or_init(|| steady_states(p))[0].0;
                 b.iter(|| evaluate(&model, black_box(&y), Law::Literal, &load, &mut dy, &mut g))
             });
         }
@@ -84,9 +94,10 @@ fn simulated_second(c: &mut Criterion) {
             if method.starts_with("rk4") && p.feed_ratio != 0.2 {
                 continue;
             }
-            let start = steady_state(p, settings);
+            let start = OnceCell::new();
             let mut wall = Vec::new();
             group.bench_function(format!("{method} {name}"), |b| {
+                let start = start.get_or_init(|| steady_state(p, settings));
                 b.iter_custom(|iters| {
                     let t0 = std::time::Instant::now();
                     for _ in 0..iters {
