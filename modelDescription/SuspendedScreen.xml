@@ -7,7 +7,7 @@
   modelName="SuspendedScreen"
   guid="@GUID@"
   description="Suspended vibrating screen with a layered feed: a riddle on two ropes with springs, driven by an unbalanced vibrator; four feed layers of four columns on the sieve with impact contacts and stick-slip friction"
-  version="0.3.0"
+  version="0.3.1"
   generationTool="suspended-screen build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -290,7 +290,7 @@
     <ScalarVariable name="literal_friction" valueReference="204" causality="parameter" variability="fixed" description="true: the paper's literal Coulomb law with sgn(0) = 0 (cannot stick; for comparison); false: stick-slip friction">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="t_since" valueReference="205" causality="parameter" variability="fixed" description="from when x_max_since, y_max_since and alpha_max_since count (e.g. the switch-off)">
+    <ScalarVariable name="t_since" valueReference="205" causality="parameter" variability="tunable" description="from when x_max_since, y_max_since and alpha_max_since count (e.g. the switch-off)">
       <Real unit="s" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="A_x" valueReference="60" causality="output" variability="continuous" initial="calculated" description="A_x: amplitude along the riddle, the median of the per-revolution amplitudes (half the peak-to-peak of x after subtracting the chord through its values at the revolution's start and end) over the complete vibrator revolutions that start in the last 2 s (sampled every 0.25 ms from the integrator's dense output, so independent of the communication step; 0 before one completes)">

@@ -1,8 +1,8 @@
 //! Why the model refused a request; the export layer logs the message with the function.
 
 use crate::variables::Var;
-use fmi2_export::{HomeError, ReadError, Unsupported};
-use screen_model::{ModelError, SnapshotError, StepError};
+use fmi2_export::{HomeError, NotAhead, ReadError, Unsupported};
+use screen_model::{ModelError, ParamError, SnapshotError, StepError};
 use std::fmt;
 
 #[derive(Debug)]
@@ -19,6 +19,10 @@ pub enum ScreenError {
     Preset(String),
     /// A step without a simulator: the instance was never initialized.
     NotInitialized,
+    /// A tunable time moved to where the run has been already.
+    NotAhead(NotAhead),
+    /// A tunable value the running simulator refuses.
+    Tuned(ParamError),
 }
 
 impl fmt::Display for ScreenError {
@@ -32,6 +36,8 @@ impl fmt::Display for ScreenError {
             ScreenError::Home(e) => e.fmt(f),
             ScreenError::Preset(message) => f.write_str(message),
             ScreenError::NotInitialized => f.write_str("the model was not initialized"),
+            ScreenError::NotAhead(e) => e.fmt(f),
+            ScreenError::Tuned(e) => e.fmt(f),
         }
     }
 }
@@ -49,4 +55,4 @@ macro_rules! from {
 }
 
 from!(ModelError => Model, StepError => Step, SnapshotError => Snapshot, ReadError => FmuState, Unsupported => Unsupported,
-    HomeError<Var> => Home);
+    HomeError<Var> => Home, NotAhead => NotAhead, ParamError => Tuned);

@@ -84,6 +84,18 @@ impl Slave for Screen {
         Ok(())
     }
 
+    /// `t_since`, the one tunable parameter, moved in place in the running measures.
+    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
+        let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
+        match var {
+            Var::t_since => simulator.set_t_since(fmi2_export::ahead("t_since", x, simulator.time())?)?,
+            _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
+        }
+        self.values.set_real(var, x)?;
+        self.measured = None;
+        Ok(())
+    }
+
     fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
         Ok(self.values.get_integer(var)?)
     }
@@ -269,6 +281,19 @@ mod tests {
         let mut now = Vec::new();
         screen.write_state(&mut now);
         assert_eq!(now, good);
+    }
+
+    /// A variable the modelDescription makes tunable has its way into the running simulator.
+    #[test]
+    fn every_tunable_variable_is_tuned_in_place() {
+        let mut screen = started();
+        screen.exit_initialization_mode().unwrap();
+        screen.do_step(0.0, 1e-3).unwrap();
+        for v in DESCRIPTION.variables.iter().filter(|v| v.is_tunable()) {
+            screen.tune_real(v.var, 1.0).unwrap();
+            assert_eq!(screen.get_real(v.var).unwrap(), 1.0, "{}", v.name);
+            assert!(screen.tune_real(v.var, 1e-4).is_err(), "{} behind the run", v.name);
+        }
     }
 
     #[test]

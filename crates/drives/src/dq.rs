@@ -77,6 +77,11 @@ impl<C: Circuit<N>, const N: usize> Dq<C, N> {
         &self.program
     }
 
+    /// The supply program, to move its tunable switch-off.
+    pub fn program_mut(&mut self) -> &mut Program {
+        &mut self.program
+    }
+
     /// The state `[ψ_sα, ψ_sβ, ψ_rα, ψ_rβ, …]`, V·s (an FMU snapshot).
     pub fn state(&self) -> [f64; N] {
         self.psi

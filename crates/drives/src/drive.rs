@@ -60,6 +60,15 @@ impl Drive {
         }
     }
 
+    /// The supply program, to move its tunable switch-off.
+    pub fn program_mut(&mut self) -> &mut Program {
+        match self {
+            Drive::Kloss { program, .. } => program,
+            Drive::Dq(motor) => motor.program_mut(),
+            Drive::DoubleCage(motor) => motor.program_mut(),
+        }
+    }
+
     /// `dM/dt` at time `t`, shaft speed `omega` and its rate `omega_rate` (rad/s²): the law's
     /// own derivative (the Kloss curve's slope along the speed and the V/f ramp, the dq
     /// model's from its state derivatives), N·m/s.

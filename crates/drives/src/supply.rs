@@ -140,6 +140,15 @@ impl Program {
         Ok(())
     }
 
+    /// Moves the switch-off to `t_off` (a tunable parameter: the caller has checked that it
+    /// lies ahead of the drive's time, so nothing applied so far changes); on error, when the
+    /// program would be invalid, nothing changes.
+    pub fn set_t_off(&mut self, t_off: f64) -> Result<(), ParamError> {
+        Program { t_off, ..*self }.validate()?;
+        self.t_off = t_off;
+        Ok(())
+    }
+
     /// What is applied at `t`.
     pub fn phase(&self, t: f64) -> Phase {
         self.phase_in_segment(t, t)

@@ -2,6 +2,7 @@
 //! never drifts, and a tolerant comparison with the importer's communication points.
 
 use crate::bytes::{ReadError, Reader, Writer};
+use std::fmt;
 
 /// Communication points closer than this (relative to the time, at least 1 s) are the same:
 /// importers compute their grid differently and disagree in the last bits.
@@ -12,6 +13,36 @@ const RELATIVE_TOLERANCE: f64 = 1e-10;
 /// every importer must meet at the same communication point).
 pub fn communication_tolerance(t: f64) -> f64 {
     RELATIVE_TOLERANCE * t.abs().max(1.0)
+}
+
+/// A tunable time set at or before the model's current time (within the communication
+/// tolerance): what it would have changed has happened already.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct NotAhead {
+    pub name: &'static str,
+    pub value: f64,
+    pub now: f64,
+}
+
+impl fmt::Display for NotAhead {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let NotAhead { name, value, now } = self;
+        write!(
+            f,
+            "{name} = {value} s is not after the current time {now} s: a time of the run can be moved only \
+             while it lies ahead (restore an FMU state from before it first); {name} is unchanged"
+        )
+    }
+}
+
+/// `value` of the tunable time `name` if it lies after `now` by more than the communication
+/// tolerance (a point within it is `now`, for the layer and for a model's instants).
+pub fn ahead(name: &'static str, value: f64, now: f64) -> Result<f64, NotAhead> {
+    if value > now + communication_tolerance(now) {
+        Ok(value)
+    } else {
+        Err(NotAhead { name, value, now })
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -35,6 +35,15 @@ pub enum CallError<E> {
     FmuStateBytes(ReadError),
     WrongModel,
     Model(E),
+    Refused(E),
+}
+
+impl<E> CallError<E> {
+    /// A call that changed nothing and leaves the instance in its state, an `fmi2Error` all the
+    /// same: `Refused`, a tunable parameter's new value the model does not take.
+    pub fn leaves_instance_as_it_was(&self) -> bool {
+        matches!(self, CallError::Refused(_))
+    }
 }
 
 impl<E> From<UnknownCategory> for CallError<E> {
@@ -95,7 +104,7 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
             }
             CallError::FmuStateBytes(e) => write!(f, "serialized FMU state rejected: {e}"),
             CallError::WrongModel => f.write_str("serialized FMU state belongs to another model or version of it"),
-            CallError::Model(e) => e.fmt(f),
+            CallError::Model(e) | CallError::Refused(e) => e.fmt(f),
         }
     }
 }

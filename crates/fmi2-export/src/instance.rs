@@ -111,7 +111,7 @@ impl<M: Slave> Instance<M> {
             Ok(status) => status,
             Err(e) => {
                 self.logger.log(Category::StatusError, Status::Error, format_args!("{function}: {e}"));
-                if self.state != State::Fatal {
+                if self.state != State::Fatal && !e.leaves_instance_as_it_was() {
                     self.state = State::Error;
                 }
                 Status::Error
@@ -231,10 +231,17 @@ impl<M: Slave> Instance<M> {
         Ok(Status::Ok)
     }
 
+    /// A tunable parameter set after initialization goes to the model's `tune_real`, which may
+    /// refuse it and leave the instance as it was.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> CallResult<M> {
+        let initialized = self.state == State::StepComplete;
         self.set_each(Kind::Real, vrs, values, |model, v, x| {
             check_range(v, x)?;
-            model.set_real(v.var, x).map_err(CallError::Model)
+            if initialized && v.is_tunable() {
+                model.tune_real(v.var, x).map_err(CallError::Refused)
+            } else {
+                model.set_real(v.var, x).map_err(CallError::Model)
+            }
         })
     }
 

@@ -22,7 +22,7 @@ mod status;
 mod variables;
 
 pub use bytes::{ReadError, Reader, Writer};
-pub use clock::communication_tolerance;
+pub use clock::{ahead, communication_tolerance, NotAhead};
 pub use error::CallError;
 pub use homes::{Changed, Got, Home, HomeError, Table};
 pub use logger::Category;

@@ -53,6 +53,13 @@ pub trait Slave: Sized {
         Err(Unsupported("String variables").into())
     }
 
+    /// A tunable parameter set after initialization: applied to the running model in place, or
+    /// refused with the reason (the value must lie ahead of the model's time, say), the model
+    /// unchanged. Before initialization a tunable parameter is set as any other, by `set_real`.
+    fn tune_real(&mut self, _var: Self::Var, _value: f64) -> Result<(), Self::Error> {
+        Err(Unsupported("tunable parameters").into())
+    }
+
     /// The `order`-th time derivative (1 or more) of a Real input over the next steps.
     fn set_real_input_derivative(&mut self, _var: Self::Var, _order: i32, _value: f64) -> Result<(), Self::Error> {
         Err(Unsupported("input derivatives").into())

@@ -1,7 +1,7 @@
 //! The model's interface as the generated table describes it: variables, their kinds,
 //! causalities, start values, ranges and the states in which each may be set.
 
-use crate::state::States;
+use crate::state::{State, States};
 use std::ffi::CStr;
 use std::fmt;
 
@@ -75,6 +75,13 @@ pub struct Description<V: 'static> {
     pub capabilities: Capabilities,
     /// Sorted by value reference, each value reference once.
     pub variables: &'static [Variable<V>],
+}
+
+impl<V> Variable<V> {
+    /// A parameter of variability "tunable": settable after initialization.
+    pub fn is_tunable(&self) -> bool {
+        self.causality == Causality::Parameter && self.settable.contains(State::StepComplete)
+    }
 }
 
 impl<V> Description<V> {

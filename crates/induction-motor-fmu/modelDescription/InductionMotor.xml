@@ -9,7 +9,7 @@
   modelName="InductionMotor"
   guid="@GUID@"
   description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the dq model with a single-cage or a double-cage rotor, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
-  version="0.2.0"
+  version="0.3.1"
   generationTool="induction-motor-fmu build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
@@ -74,7 +74,7 @@
     <ScalarVariable name="t_on" valueReference="110" causality="parameter" variability="fixed" description="t_on: switch-on time of the supply">
       <Real unit="s" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="t_off" valueReference="111" causality="parameter" variability="fixed" description="t_off: switch-off time of the supply (not before t_on)">
+    <ScalarVariable name="t_off" valueReference="111" causality="parameter" variability="tunable" description="t_off: switch-off time of the supply (not before t_on)">
       <Real unit="s" start="15"/>
     </ScalarVariable>
     <ScalarVariable name="t_ramp" valueReference="112" causality="parameter" variability="fixed" description="t_ramp: duration of the V/f frequency ramp from 0 to f at start; 0: direct-on-line">

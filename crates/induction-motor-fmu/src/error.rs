@@ -2,7 +2,7 @@
 
 use crate::variables::Var;
 use drives::ParamError;
-use fmi2_export::{HomeError, ReadError, Unsupported};
+use fmi2_export::{HomeError, NotAhead, ReadError, Unsupported};
 use std::fmt;
 
 #[derive(Debug)]
@@ -15,6 +15,8 @@ pub enum MotorError {
     Home(HomeError<Var>),
     /// A step before initialization built the drive.
     NotInitialized,
+    /// A tunable time moved to where the run has been already.
+    NotAhead(NotAhead),
 }
 
 impl fmt::Display for MotorError {
@@ -25,6 +27,7 @@ impl fmt::Display for MotorError {
             MotorError::Unsupported(e) => e.fmt(f),
             MotorError::Home(e) => e.fmt(f),
             MotorError::NotInitialized => f.write_str("the model was not initialized"),
+            MotorError::NotAhead(e) => e.fmt(f),
         }
     }
 }
@@ -46,6 +49,12 @@ impl From<ReadError> for MotorError {
 impl From<Unsupported> for MotorError {
     fn from(e: Unsupported) -> Self {
         MotorError::Unsupported(e)
+    }
+}
+
+impl From<NotAhead> for MotorError {
+    fn from(e: NotAhead) -> Self {
+        MotorError::NotAhead(e)
     }
 }
 

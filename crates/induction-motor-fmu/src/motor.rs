@@ -63,6 +63,17 @@ impl Slave for Motor {
         Ok(())
     }
 
+    /// `t_off`, the one tunable parameter, moved in place in the drive's supply program.
+    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), MotorError> {
+        let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
+        match var {
+            Var::t_off => drive.program_mut().set_t_off(fmi2_export::ahead("t_off", x, self.t)?)?,
+            _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
+        }
+        self.values.set_real(var, x)?;
+        Ok(())
+    }
+
     fn get_integer(&mut self, var: Var) -> Result<i32, MotorError> {
         Ok(self.values.get_integer(var)?)
     }
@@ -236,6 +247,19 @@ mod tests {
         let mut now = Vec::new();
         motor.write_state(&mut now);
         assert_eq!(now, good);
+    }
+
+    /// A variable the modelDescription makes tunable has its way into the built drive.
+    #[test]
+    fn every_tunable_variable_is_tuned_in_place() {
+        let mut motor = started();
+        motor.exit_initialization_mode().unwrap();
+        motor.do_step(0.0, 1e-3).unwrap();
+        for v in DESCRIPTION.variables.iter().filter(|v| v.is_tunable()) {
+            motor.tune_real(v.var, 1.0).unwrap();
+            assert_eq!(motor.get_real(v.var).unwrap(), 1.0, "{}", v.name);
+            assert!(motor.tune_real(v.var, 1e-4).is_err(), "{} behind the run", v.name);
+        }
     }
 
     #[test]

@@ -185,6 +185,18 @@ impl Simulator {
         self.measures.committed().read()
     }
 
+    /// Moves the running measures' `t_since` in place to a time after the current one (else
+    /// an error, and nothing changes): the run goes on as if it had had that value from the start.
+    pub fn set_t_since(&mut self, t_since: f64) -> Result<(), ParamError> {
+        let settings = Settings { t_since, ..self.settings };
+        settings.validate()?;
+        if !(t_since > self.t && self.measures.set_t_since(t_since)) {
+            return Err(ParamError { name: "t_since", value: t_since, reason: "must lie after the current time" });
+        }
+        self.settings = settings;
+        Ok(())
+    }
+
     /// Advances by `h` with `inputs` starting at their values and changing at their rates.
     /// On error nothing changes.
     pub fn step(&mut self, h: f64, inputs: &Inputs) -> Result<(), StepError> {

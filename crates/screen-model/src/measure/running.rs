@@ -140,6 +140,18 @@ impl Measures {
         }
     }
 
+    /// Moves `t_since` to a later time than every sample taken (false, and nothing changes,
+    /// otherwise): the maxima since it start again from nothing, as they had with that value
+    /// from the start.
+    pub fn set_t_since(&mut self, t_since: f64) -> bool {
+        if self.last as f64 * SAMPLE >= t_since - 1e-9 * SAMPLE {
+            return false;
+        }
+        self.t_since = t_since;
+        self.max_since = [0.0; 3];
+        true
+    }
+
     /// `[phi, feed]` at sample `k` (at most [`WINDOW`] before the last), interpolated.
     fn tracked(&self, k: u64) -> [f64; 2] {
         let (j, rem) = (k / TRACK_EVERY, k % TRACK_EVERY);
@@ -249,6 +261,12 @@ impl Running {
     /// The time of the next sample, s.
     pub fn next_time(&self) -> f64 {
         self.next() as f64 * SAMPLE
+    }
+
+    /// [`Measures::set_t_since`] between steps (nothing staged).
+    pub fn set_t_since(&mut self, t_since: f64) -> bool {
+        debug_assert_eq!(self.len, 0, "between steps");
+        self.measures.set_t_since(t_since)
     }
 
     fn next(&self) -> u64 {
