@@ -223,59 +223,135 @@ def run(
     of the screen's values by name); with `derivatives`, each FMU's inputs are extrapolated with
     the other's output derivative. Returns a Record of time, M, the screen's outputs, measures
     and `extra` outputs and the drive's outputs (if an FMU), every `every` communication points."""
-    names = [n for n in SCREEN_OUTPUTS + SCREEN_MEASURES if n in screen.vr] + list(extra)
-    outputs, omega_port, m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
-    omega_index = names.index("omega")
-    is_fmu = isinstance(drive, Slave)
-    drive_names = [n for n in DRIVE_OUTPUTS if is_fmu and n in drive.vr]
-    if is_fmu:
-        drive_outputs, drive_omega, drive_m = drive.port(drive_names), drive.port(["omega"]), drive.port(["M"])
-    record = Record(["t", "M"] + names + [f"drive_{n}" for n in drive_names])
     points = grid(stop_time, step) if points is None else points
-    n_steps = len(points) - 1
-    values = outputs.get()
-    sense = 0.0
-    for k in range(n_steps + 1):
-        t = float(points[k])
-        omega = values[omega_index]
-        moment_rate = 0.0
-        if is_fmu:
-            drive_omega.set([omega])
-            if derivatives:
-                drive_omega.set_derivatives(omega_port.derivatives())
-            drive_values = drive_outputs.get()
-            moment = drive_values[0]
-            if derivatives:
-                moment_rate = drive_m.derivatives()[0]
-        else:
-            drive_values = []
-            moment = drive(t, omega)
-        if k % every == 0:
-            record.rows.append([t, moment] + values + drive_values)
-        if stop_when_reversed_after is not None and t >= stop_when_reversed_after:
-            if sense == 0.0:
-                sense = np.sign(omega)
-            elif omega * sense <= 0.0:
-                if k % every:
+    cosimulation = Cosimulation(screen, drive, points, derivatives, every, extra, progress)
+    return cosimulation.go(stop_when_reversed_after=stop_when_reversed_after, stop_when=stop_when)
+
+
+@dataclass
+class Saved:
+    """A co-simulation at a communication point: each FMU's state, and the master's own (where
+    it stands in its schedule, the screen's outputs read there, how much of the record is
+    written, the sense of omega its reversal is looked for against)."""
+
+    states: list  # (Slave, FMU state)
+    points: np.ndarray
+    k: int
+    values: list
+    sense: float
+    rows: int
+
+
+class Cosimulation:
+    """The loop of `run`, able to pause at a communication point, to be saved there whole and to
+    go on from a saved point: with tunable parameters changed (`Slave.set`), and another
+    schedule and other stop conditions from there on, so that runs which share a beginning
+    (transients switched off at different times) run it once.
+
+    At a point the master reads the screen, passes omega (and its rate) to the drive, reads the
+    drive and records the row, then sets M and steps both: a pause comes before any of that, so
+    what is set at a paused point (a tunable time) counts for it as if set from the start."""
+
+    def __init__(self, screen, drive, points, derivatives=False, every=1, extra=(), progress=None):
+        self.screen, self.drive, self.derivatives, self.every, self.progress = (
+            screen,
+            drive,
+            derivatives,
+            every,
+            progress,
+        )
+        names = [n for n in SCREEN_OUTPUTS + SCREEN_MEASURES if n in screen.vr] + list(extra)
+        self.names = names
+        self.outputs, self.omega_port, self.m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
+        self.omega_index = names.index("omega")
+        self.is_fmu = isinstance(drive, Slave)
+        drive_names = [n for n in DRIVE_OUTPUTS if self.is_fmu and n in drive.vr]
+        if self.is_fmu:
+            self.drive_outputs, self.drive_omega = drive.port(drive_names), drive.port(["omega"])
+            self.drive_m = drive.port(["M"])
+        self.record = Record(["t", "M"] + names + [f"drive_{n}" for n in drive_names])
+        self.points = np.asarray(points)
+        self.k, self.sense = 0, 0.0
+        self.values = self.outputs.get()
+
+    def go(self, until=None, stop_when_reversed_after=None, stop_when=None):
+        """Steps on from the current point: to the point `until` (an index of the schedule),
+        paused there before anything is done at it (returns None); or to the schedule's end or
+        a stop condition of `run` (returns the Record)."""
+        points, n_steps, values, record = self.points, len(self.points) - 1, self.values, self.record
+        if until is not None and not self.k <= until <= n_steps:
+            raise ValueError(f"point {until} is not ahead of point {self.k} in a schedule of {n_steps + 1}")
+        for k in range(self.k, n_steps + 1):
+            if k == until:
+                self.k, self.values = k, values
+                return None
+            t = float(points[k])
+            omega = values[self.omega_index]
+            moment_rate = 0.0
+            if self.is_fmu:
+                self.drive_omega.set([omega])
+                if self.derivatives:
+                    self.drive_omega.set_derivatives(self.omega_port.derivatives())
+                drive_values = self.drive_outputs.get()
+                moment = drive_values[0]
+                if self.derivatives:
+                    moment_rate = self.drive_m.derivatives()[0]
+            else:
+                drive_values = []
+                moment = self.drive(t, omega)
+            if k % self.every == 0:
+                record.rows.append([t, moment] + values + drive_values)
+            if stop_when_reversed_after is not None and t >= stop_when_reversed_after:
+                if self.sense == 0.0:
+                    self.sense = np.sign(omega)
+                elif omega * self.sense <= 0.0:
+                    if k % self.every:
+                        record.rows.append([t, moment] + values + drive_values)
+                    break
+            if stop_when is not None and stop_when(dict(zip(self.names, values))):
+                if k % self.every:
                     record.rows.append([t, moment] + values + drive_values)
                 break
-        if stop_when is not None and stop_when(dict(zip(names, values))):
-            if k % every:
-                record.rows.append([t, moment] + values + drive_values)
-            break
-        if k == n_steps:
-            break
-        m_port.set([moment])
-        if derivatives:
-            m_port.set_derivatives([moment_rate])
-        h = float(points[k + 1]) - t
-        screen.step(t, h)
-        if is_fmu:
-            drive.step(t, h)
-        values = outputs.get()
-        if progress is not None:
-            progress(t + h)
-    return record
+            if k == n_steps:
+                break
+            self.m_port.set([moment])
+            if self.derivatives:
+                self.m_port.set_derivatives([moment_rate])
+            h = float(points[k + 1]) - t
+            self.screen.step(t, h)
+            if self.is_fmu:
+                self.drive.step(t, h)
+            values = self.outputs.get()
+            if self.progress is not None:
+                self.progress(t + h)
+        self.k, self.values = k, values
+        return record
+
+    def slaves(self):
+        return [s for s in (self.screen, self.drive) if isinstance(s, Slave)]
+
+    def save(self):
+        """The whole co-simulation at the current point (its FMU states until `free`)."""
+        states = [(s, s.fmu.getFMUstate()) for s in self.slaves()]
+        return Saved(states, self.points, self.k, list(self.values), self.sense, len(self.record.rows))
+
+    def restore(self, saved):
+        """Back at a saved point, with its schedule; the records returned since stay as they were."""
+        for slave, state in saved.states:
+            slave.fmu.setFMUstate(state)
+        self.points, self.k, self.values, self.sense = saved.points, saved.k, list(saved.values), saved.sense
+        self.record = Record(self.record.names, self.record.rows[: saved.rows])
+
+    def free(self, saved):
+        for slave, state in saved.states:
+            slave.fmu.freeFMUstate(state)
+
+    def reschedule(self, points):
+        """Goes on from the current point over `points`, which must have the points so far."""
+        points = np.asarray(points)
+        if not np.array_equal(points[: self.k + 1], self.points[: self.k + 1]):
+            raise ValueError(f"the new schedule differs from the one run so far (up to t = {self.points[self.k]} s)")
+        self.points = points
 
 
 def kloss_moment(omega, omega_s, m_k, s_k):

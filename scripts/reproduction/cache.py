@@ -62,15 +62,17 @@ class Runner:
                 todo.append(s)
         todo.sort(key=lambda s: ORDER.get(s["kind"], len(ORDER)))
         with tqdm(total=len(todo), desc=desc, unit="case", file=sys.stderr, disable=not todo) as bar:
-            futures = {self.client.submit(cases.run_task, s, self.fmu_ref, pure=False): s for s in todo}
+            tasks = cases.tasks(todo)
+            futures = {self.client.submit(cases.run_tasks, t, self.fmu_ref, pure=False): t for t in tasks}
             for fut in as_completed(futures):
-                k = key(futures[fut])
-                self.results[k] = fut.result()
-                self.ran += 1
-                self.cache_dir.mkdir(parents=True, exist_ok=True)
-                with open(self._path(k), "wb") as f:
-                    pickle.dump(self.results[k], f)
-                bar.update(1)
+                for s, result in zip(futures[fut], fut.result()):
+                    k = key(s)
+                    self.results[k] = result
+                    self.ran += 1
+                    self.cache_dir.mkdir(parents=True, exist_ok=True)
+                    with open(self._path(k), "wb") as f:
+                        pickle.dump(result, f)
+                    bar.update(1)
         return self.results
 
 

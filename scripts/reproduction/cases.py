@@ -4,16 +4,29 @@ transient cases are co-simulations (`cosim`); a half-turn trial is a constant mo
 FMU, looked at every STEP (or a spec's "step"). Only the feed's flights (and the column figures'
 traces) are read from samples, taken every cosim.FINE_STEP over the steady window."""
 
+import json
 import math
 
 import numpy as np
 
 import master
 import measure
-from reproduction.cosim import STEP, cosimulate, drive_sense, fmu_file, row_at, screen_parameters, start_values
+from reproduction.cosim import (
+    STEP,
+    cosimulate,
+    coupled,
+    drive_sense,
+    fmu_file,
+    row_at,
+    schedule,
+    screen_parameters,
+    start_values,
+)
 
 # the steady window [10, 12] s, sampled every cosim.FINE_STEP for the feed's load on the sieve
 STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
+# how long a transient may coast after its switch-off before it is cut short
+COASTING = 120.0
 # the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
 # sieve's under each column, sampled only for the traces of the column figures
 COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
@@ -84,8 +97,42 @@ def transient_case(spec, fmu):
     """Start-up from rest, supply off at t_off, coasting to the first reversal of omega; the
     start-up maxima as the screen reads them at t_off, the coasting maxima at the end, and the
     steady amplitudes over the 2 s before t_off."""
+    return transient_cases([spec], fmu)[0]
+
+
+def start_up(spec):
+    """What a transient's start-up depends on: its spec but the switch-off time and the trace."""
+    return json.dumps({k: v for k, v in spec.items() if k not in ("t_off", "trace")}, sort_keys=True)
+
+
+def transient_cases(specs, fmu):
+    """Transients of one start-up (`start_up`) from one run: the co-simulation switched off
+    last goes from rest, and at the communication point before each earlier switch-off it is
+    saved, switched off there (the motor's t_off and the screen's t_since are tunable), run to
+    the end of its coasting and taken back. Each run has the communication points it has on its
+    own (`cosim.schedule`; `Cosimulation.reschedule` checks those run so far), so a case gives
+    bit for bit what it gives alone. The results in the order of `specs`."""
+    assert len({start_up(s) for s in specs}) == 1, "one start-up"
+    t_offs = sorted({float(s["t_off"]) for s in specs})
+    records = {}
+    with coupled(fmu, specs[0], t_offs[-1]) as (screen, motor, drive):
+        run = master.Cosimulation(screen, motor, schedule(drive, t_offs[-1] + COASTING, t_offs[-1]), derivatives=True)
+        for t_off in t_offs[:-1]:
+            run.go(until=int(np.searchsorted(run.points, t_off)) - 1)
+            saved = run.save()
+            run.reschedule(schedule(drive, t_off + COASTING, t_off))
+            screen.set("t_since", t_off)
+            motor.set("t_off", t_off)
+            records[t_off] = run.go(stop_when_reversed_after=t_off)
+            run.restore(saved)
+            run.free(saved)
+        records[t_offs[-1]] = run.go(stop_when_reversed_after=t_offs[-1])
+    return [transient_result(s, records[float(s["t_off"])]) for s in specs]
+
+
+def transient_result(spec, record):
+    """A transient's figures (`transient_case`) from its record."""
     t_off = float(spec["t_off"])
-    record = cosimulate(fmu, spec, t_off + 120.0, t_off, stop_when_reversed_after=t_off)
     names, arr = record.names, record.array()
     at_off, end = row_at(arr, t_off), arr[-1]
     out = {q: float(at_off[names.index(q)]) for q in ("A_x", "A_y")}
@@ -171,3 +218,19 @@ KINDS = {
 
 def run_task(spec, fmu):
     return KINDS[spec["kind"]](spec, fmu)
+
+
+def tasks(specs):
+    """The specs in tasks of one worker each: transients of one start-up together
+    (`transient_cases`), every other case alone; in the order of the specs."""
+    groups = {}
+    for i, s in enumerate(specs):
+        groups.setdefault(start_up(s) if s["kind"] == "transient" else i, []).append(s)
+    return list(groups.values())
+
+
+def run_tasks(specs, fmu):
+    """The results of one task of `tasks`, in the order of its specs."""
+    if specs[0]["kind"] == "transient":
+        return transient_cases(specs, fmu)
+    return [run_task(s, fmu) for s in specs]

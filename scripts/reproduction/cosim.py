@@ -4,6 +4,7 @@ other FMU's output derivative (d omega/dt, dM/dt), at the communication step of 
 The figures are the screen's own measures, sampled inside the FMU from its dense output whatever
 the step. Nothing here touches the report: a case returns plain numbers (and short traces)."""
 
+import contextlib
 import hashlib
 import os
 import tempfile
@@ -59,21 +60,35 @@ def drive_values(spec, motor_fmu, t_off):
     return {"drive_model": master.DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.get("drive", {})}
 
 
-def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
-    """Kloss drive and screen from the rest state to `stop`, the supply on at the drive's t_on
-    (default 0) and off at `t_off` (from when the screen's `*_max_since` count), on master.run
-    with `options`: its Record."""
+@contextlib.contextmanager
+def coupled(fmus, spec, t_off):
+    """The screen and the Kloss drive of a spec at rest, the supply on at the drive's t_on
+    (default 0) and off at `t_off` (from when the screen's `*_max_since` count): (screen, motor,
+    the motor's start values), closed after."""
     screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
     screen = master.Slave(screen_fmu, "screen", dict(start_values(spec, screen_fmu), t_since=t_off))
     drive = drive_values(spec, motor_fmu, t_off)
     motor = master.Slave(motor_fmu, "motor", drive)
-    switches = (0.0, t_off) + ((drive["t_on"],) if drive.get("t_on") else ())
-    points = master.grid(stop, STEP, FINE_STEP, switches + tuple(fine_from), FINE_FOR)
     try:
-        return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
+        yield screen, motor, drive
     finally:
         screen.close()
         motor.close()
+
+
+def schedule(drive, stop, t_off, fine_from=()):
+    """The communication points to `stop`: every STEP, every FINE_STEP for FINE_FOR s after each
+    switching of the supply (on, off) and from each instant of `fine_from`."""
+    switches = (0.0, t_off) + ((drive["t_on"],) if drive.get("t_on") else ())
+    return master.grid(stop, STEP, FINE_STEP, switches + tuple(fine_from), FINE_FOR)
+
+
+def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
+    """A spec's co-simulation from rest to `stop` (`coupled`, `schedule`) on master.run with
+    `options`: its Record."""
+    with coupled(fmus, spec, t_off) as (screen, motor, drive):
+        points = schedule(drive, stop, t_off, fine_from)
+        return master.run(screen, motor, stop, STEP, derivatives=True, points=points, **options)
 
 
 def row_at(arr, t):
