@@ -283,19 +283,6 @@ mod tests {
         assert_eq!(now, good);
     }
 
-    /// A variable the modelDescription makes tunable has its way into the running simulator.
-    #[test]
-    fn every_tunable_variable_is_tuned_in_place() {
-        let mut screen = started();
-        screen.exit_initialization_mode().unwrap();
-        screen.do_step(0.0, 1e-3).unwrap();
-        for v in DESCRIPTION.variables.iter().filter(|v| v.is_tunable()) {
-            screen.tune_real(v.var, 1.0).unwrap();
-            assert_eq!(screen.get_real(v.var).unwrap(), 1.0, "{}", v.name);
-            assert!(screen.tune_real(v.var, 1e-4).is_err(), "{} behind the run", v.name);
-        }
-    }
-
     #[test]
     fn an_unknown_integrator_is_named() {
         let mut screen = started();

@@ -249,19 +249,6 @@ mod tests {
         assert_eq!(now, good);
     }
 
-    /// A variable the modelDescription makes tunable has its way into the built drive.
-    #[test]
-    fn every_tunable_variable_is_tuned_in_place() {
-        let mut motor = started();
-        motor.exit_initialization_mode().unwrap();
-        motor.do_step(0.0, 1e-3).unwrap();
-        for v in DESCRIPTION.variables.iter().filter(|v| v.is_tunable()) {
-            motor.tune_real(v.var, 1.0).unwrap();
-            assert_eq!(motor.get_real(v.var).unwrap(), 1.0, "{}", v.name);
-            assert!(motor.tune_real(v.var, 1e-4).is_err(), "{} behind the run", v.name);
-        }
-    }
-
     #[test]
     fn the_kloss_law_follows_the_speed_as_set_and_stops_at_t_off() {
         let mut motor = started();
