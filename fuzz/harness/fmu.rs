@@ -29,6 +29,8 @@ pub struct Var {
     pub vr: u32,
     pub kind: Kind,
     pub causality: Causality,
+    /// A tunable parameter: settable after initialization too, where the model may refuse it.
+    pub tunable: bool,
     pub start: f64,
     pub min: f64,
     pub max: f64,
@@ -45,7 +47,8 @@ pub fn variables() -> Vec<Var> {
                 fmi2_export::Start::Boolean(b) => f64::from(u8::from(b)),
                 _ => 0.0,
             };
-            Var { name: v.name, vr: v.vr, kind: v.kind, causality: v.causality, start, min: v.min, max: v.max }
+            let (name, vr, kind, causality, tunable) = (v.name, v.vr, v.kind, v.causality, v.is_tunable());
+            Var { name, vr, kind, causality, tunable, start, min: v.min, max: v.max }
         })
         .collect()
 }

@@ -17,6 +17,9 @@ pub enum Expect {
     Is(Status),
     /// Either, where the outcome depends on the physics (changed parameters, large inputs).
     OkOrError,
+    /// Either, and an `fmi2Error` leaves the state as it was: a tunable parameter set after
+    /// initialization, which the model refuses when the value does not lie ahead of its time.
+    OkOrRefused,
 }
 
 /// The calls made and the statuses seen, by function and state.
@@ -53,8 +56,8 @@ impl Tally {
 /// Checks one call of `function` made in `state`; returns the state after it, or what went wrong.
 ///
 /// An illegal call returns `fmi2Error` with the message "<function>: illegal call sequence: not
-/// allowed in state <state>"; any `fmi2Error` leads to the error state and names the function in
-/// a message; a call that does not fail logs no error; `fmi2Fatal` (a panic inside) never happens.
+/// allowed in state <state>"; any other `fmi2Error` names the function in a message and leads
+/// to the error state, but a refused tunable parameter's ([`Expect::OkOrRefused`]); a call that does not fail logs no error; `fmi2Fatal` (a panic inside) never happens.
 pub fn check(
     tally: &mut Tally,
     function: Function,
@@ -91,7 +94,7 @@ pub fn check(
     }
     let fits = match expect {
         Expect::Is(s) => status == s,
-        Expect::OkOrError => status == OK || status == ERROR,
+        Expect::OkOrError | Expect::OkOrRefused => status == OK || status == ERROR,
     };
     if !fits {
         return Err(format!("{at}: status {status}, expected {expect:?}; messages {errors:?}"));
@@ -100,7 +103,7 @@ pub fn check(
         if errors_logged == Some(true) && !errors.iter().any(|e| e.starts_with(function)) {
             return Err(format!("{at}: fmi2Error without a message naming the function: {messages:?}"));
         }
-        return Ok(State::Error);
+        return Ok(if expect == Expect::OkOrRefused { state } else { State::Error });
     }
     if !errors.is_empty() {
         return Err(format!("{at}: status {status} but error messages {errors:?}"));

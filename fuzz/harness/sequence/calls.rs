@@ -85,6 +85,9 @@ impl Case<'_> {
         let outputs = self.vars_of(Kind::Real, &[Causality::Output]);
         let state = self.known.state;
         let mode = input.below(10);
+        // A tunable parameter after initialization: taken, or refused if not ahead of the time.
+        let tuned = |v: &Var| v.tunable && state == State::StepComplete;
+        let settable = |v: &Var| PARAMETER.contains(state) || tuned(v);
         let (vr, value, valid, perturbs, wild) = match mode {
             0..=2 => {
                 let v = input.pick(&inputs);
@@ -103,7 +106,7 @@ impl Case<'_> {
             5 => {
                 let v = input.pick(&params);
                 let x = (v.start * (1.0 + 0.02 * input.unit())).clamp(v.min, v.max);
-                (v.vr, x, PARAMETER.contains(state), true, false)
+                (v.vr, x, settable(&v), true, false)
             }
             6 => {
                 // Outside the declared range, or not finite where the range is unbounded.
@@ -117,13 +120,13 @@ impl Case<'_> {
                 // initialization, or else the machine's outputs must stay finite.
                 let v = input.pick(&params);
                 let x = input.pick(&[-v.start - 1.0, 1e-300, 1e300, -1e300]).clamp(v.min, v.max);
-                (v.vr, x, PARAMETER.contains(state), true, false)
+                (v.vr, x, settable(&v), true, false)
             }
             7 => (input.pick(&outputs).vr, 0.0, false, false, false),
             8 => (self.unknown_vr(), 0.0, false, false, false),
             _ => {
                 let v = input.pick(&params);
-                (v.vr, v.start, PARAMETER.contains(state), false, false)
+                (v.vr, v.start, settable(&v), false, false)
             }
         };
         // An infinite bound makes the out-of-range choices non-finite: still invalid.
@@ -131,7 +134,12 @@ impl Case<'_> {
         let p: *const f64 = if null_value { null() } else { &value };
         // SAFETY: one reference and one value, or NULL.
         let s = unsafe { f::fmi2SetReal(self.i.c, &vr, 1, p) };
-        let expect = Expect::Is(if valid && !null_value { OK } else { ERROR });
+        let refusable = params.iter().any(|v| v.vr == vr && tuned(v));
+        let expect = match (valid && !null_value, refusable) {
+            (true, true) => Expect::OkOrRefused,
+            (true, false) => Expect::Is(OK),
+            (false, _) => Expect::Is(ERROR),
+        };
         if self.call(Function::SetReal, expect, s)?.is_some() {
             self.known.perturbed |= perturbs;
             self.known.wild |= wild;
