@@ -84,6 +84,18 @@ impl Slave for Screen {
         Ok(())
     }
 
+    /// `t_since`, the one tunable parameter, moved in place in the running measures.
+    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
+        let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
+        match var {
+            Var::t_since => simulator.set_t_since(fmi2_export::ahead("t_since", x, simulator.time())?)?,
+            _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
+        }
+        self.values.set_real(var, x)?;
+        self.measured = None;
+        Ok(())
+    }
+
     fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
         Ok(self.values.get_integer(var)?)
     }

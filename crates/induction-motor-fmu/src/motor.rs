@@ -63,6 +63,17 @@ impl Slave for Motor {
         Ok(())
     }
 
+    /// `t_off`, the one tunable parameter, moved in place in the drive's supply program.
+    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), MotorError> {
+        let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
+        match var {
+            Var::t_off => drive.program_mut().set_t_off(fmi2_export::ahead("t_off", x, self.t)?)?,
+            _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
+        }
+        self.values.set_real(var, x)?;
+        Ok(())
+    }
+
     fn get_integer(&mut self, var: Var) -> Result<i32, MotorError> {
         Ok(self.values.get_integer(var)?)
     }
