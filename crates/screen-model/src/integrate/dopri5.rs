@@ -290,7 +290,8 @@ fn stage_value<const N: usize, const S: usize>(out: &mut [f64; N], y: &[f64; N],
 }
 
 /// The factor of Anderson–Björck for the value kept at a bracket's end, from the new value and
-/// the (scaled) value it replaces on the other end.
+/// the (scaled) value it replaces on the other end; at least 0.1, so that a flat stretch of a
+/// switching function, where the factor nears zero, does not pin the secant to that end.
 fn anderson_bjorck(g_new: f64, g_replaced: f64) -> f64 {
     let m = 1.0 - g_new / g_replaced;
     if m > 0.0 {
