@@ -26,6 +26,18 @@ impl Stack {
     }
 }
 
+/// The lowest body of the block whose top body is `hi − 1`: the bodies below it joined by held
+/// joints, down to a joint that is not held (or to body 0). The stacks are solved block by block
+/// from the top, each block's bodies `lo..hi`.
+#[inline(always)]
+fn block_bottom(held: &[bool; LAYERS], hi: usize) -> usize {
+    let mut lo = hi - 1;
+    while lo > 0 && held[lo] {
+        lo -= 1;
+    }
+    lo
+}
+
 /// A column normal to the riddle, solved: the force `F_c` of each contact on the element above
 /// it, `slope[c]·a + offset[c]`, with `a` the sieve's normal acceleration under the column;
 /// the elements below `on_sieve` move with the sieve, the others at `free_acc`.
@@ -46,10 +58,7 @@ impl Column {
         let mut hi = LAYERS;
         let mut above = 0.0;
         while hi > 0 {
-            let mut lo = hi - 1;
-            while lo > 0 && held[lo] {
-                lo -= 1;
-            }
+            let lo = block_bottom(held, hi);
             if lo == 0 && held[0] {
                 // F_c = (hi − c)·m·(a + g_n) + F_above: what the bodies above c need.
                 for c in 0..hi {
@@ -140,10 +149,7 @@ impl Layers {
         let mut above = Lin::ZERO;
         let mut hi = LAYERS;
         while hi > 0 {
-            let mut lo = hi - 1;
-            while lo > 0 && held[lo] {
-                lo -= 1;
-            }
+            let lo = block_bottom(held, hi);
             let on_sieve = lo == 0 && held[0];
             let acc = if on_sieve {
                 sieve
