@@ -13,7 +13,7 @@ from reproduction import cases
 from reproduction.plan import key
 
 SCRIPTS = Path(__file__).resolve().parent.parent
-# What a worker imports (cases.run_task and what it needs), shipped to a remote cluster.
+# What a worker imports (cases.run_tasks and what it needs), shipped to a remote cluster.
 WORKER_MODULES = [
     "master.py",
     "measure.py",

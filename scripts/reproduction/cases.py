@@ -1,8 +1,9 @@
 """The kinds of case the reproduction runs, each a pure function of a JSON-able spec and the FMUs
-(paths, or their bytes on a remote cluster), run on Dask workers by `run_task`. The steady and
-transient cases are co-simulations (`cosim`); a half-turn trial is a constant moment and no drive
-FMU, looked at every STEP (or a spec's "step"). Only the feed's flights (and the column figures'
-traces) are read from samples, taken every cosim.FINE_STEP over the steady window."""
+(paths, or their bytes on a remote cluster), run on Dask workers by `run_tasks`, a task of
+`tasks` each. The steady and transient cases are co-simulations (`cosim`); a half-turn trial is
+a constant moment and no drive FMU, looked at every STEP (or a spec's "step"). Only the feed's
+flights (and the column figures' traces) are read from samples, taken every cosim.FINE_STEP
+over the steady window."""
 
 import json
 import math
