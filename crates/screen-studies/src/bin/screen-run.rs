@@ -8,6 +8,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use drives::{InductionMotor, Kloss, Machine, Mains, Program};
 use screen_model::{state, Method, Params, Settings, Simulator};
 use screen_studies::coupled::CoupledRun;
+use screen_studies::events::{event_gaps, GAP_BOUNDS, LAWS};
 use screen_studies::paper;
 use screen_studies::scenarios::{increased_resistance, minimal_half_turn_moment, steady, transient, transient_of};
 
@@ -23,6 +24,13 @@ struct Cli {
 enum Command {
     /// Steady operation: 12 s of Kloss start-up from rest, measured over the last 2 s.
     Steady {
+        #[command(flatten)]
+        machine: MachineArgs,
+        #[command(flatten)]
+        integrator: IntegratorArgs,
+    },
+    /// Where the events of steady operation fall: the time to the next event, the laws they switch.
+    Events {
         #[command(flatten)]
         machine: MachineArgs,
         #[command(flatten)]
@@ -60,6 +68,9 @@ enum Command {
     WorkPrecision {
         #[command(flatten)]
         unbalance: UnbalanceArg,
+        /// The steady window over which the body's error is taken, s.
+        #[arg(long, default_value_t = 0.2, value_name = "S")]
+        window: f64,
     },
 }
 
@@ -163,6 +174,19 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
             );
             println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
         }
+        Command::Events { machine, integrator } => {
+            let p = machine.params();
+            let e = event_gaps(p, integrator.settings(), &drive, 12.0)?;
+            println!(
+                "m_n = {} kg, feed = {}: {} events in the last {} s of 12",
+                p.m_n, p.feed_ratio, e.events, e.window
+            );
+            let within: Vec<String> = GAP_BOUNDS.iter().zip(e.within).map(|(b, n)| format!("{b:.0e} s: {n}")).collect();
+            println!("followed by the next within {}", within.join(", "));
+            let by_law: Vec<String> = LAWS.iter().zip(e.by_law).map(|(law, n)| format!("{law} {n}")).collect();
+            println!("switching modes of: {}", by_law.join(", "));
+            println!("right-hand side the same after as before: {} events", e.continuous);
+        }
         Command::Paper { integrator } => {
             println!("| m_n | feed | A_x model | A_x paper | A_y model | A_y paper | omega | k_p | v model | v paper | rhs/s |");
             println!("|---|---|---|---|---|---|---|---|---|---|---|");
@@ -218,7 +242,9 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
             println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
-        Command::WorkPrecision { unbalance } => work_precision(paper::machine(unbalance.unbalance), &drive)?,
+        Command::WorkPrecision { unbalance, window } => {
+            work_precision(paper::machine(unbalance.unbalance), &drive, window)?
+        }
     }
     Ok(())
 }
@@ -257,11 +283,13 @@ fn trajectory(
 }
 
 /// Error against a converged reference and cost, per integrator setting, for a light and a
-/// heavy feed: 0.2 s of steady operation after 8 s of start-up. The event integrator at 1-ms and
-/// at 10-ms communication steps (a step ends an internal step, so the longer one lets the
+/// heavy feed: `window` s of steady operation after 8 s of start-up. The event integrator at 1-ms
+/// and at 10-ms communication steps (a step ends an internal step, so the longer one lets the
 /// integrator take its largest), RK4 at 1 ms.
-fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
-    const WINDOW: f64 = 0.2;
+fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64, window: f64) -> Result<(), Box<dyn std::error::Error>> {
+    if !(window >= 0.01 && window.is_finite()) {
+        return Err(format!("window {window} s: at least one 10-ms step").into());
+    }
     let reference_settings = Settings { tolerance: 1e-10, max_step: 2e-4, ..Settings::default() };
     let events = |step: f64| {
         [1e-4, 1e-5, 1e-6, 1e-7, 1e-8]
@@ -273,9 +301,9 @@ fn work_precision(machine: Params, drive: &dyn Fn(f64) -> f64) -> Result<(), Box
         let p = Params { feed_ratio: feed, ..machine };
         let mut start = Simulator::new(p, Settings::default())?;
         start.step_driven(8.0, |_, w| drive(w))?;
-        let reference = trajectory(&start, reference_settings, drive, WINDOW, 1e-3)?.trajectory;
+        let reference = trajectory(&start, reference_settings, drive, window, 1e-3)?.trajectory;
         for (name, settings, step) in events(1e-3).into_iter().chain(events(1e-2)).chain(rk4.clone()) {
-            let Run { trajectory: run, wall, rhs } = trajectory(&start, settings, drive, WINDOW, step)?;
+            let Run { trajectory: run, wall, rhs } = trajectory(&start, settings, drive, window, step)?;
             // The reference every millisecond, the run at its own communication points.
             let every = (step / 1e-3).round() as usize;
             let error = run
