@@ -120,6 +120,7 @@ def main(argv=None):
     with open_pair(case) as pair:
         record = pair.run(progress_bar(case.stop))
         s, wall, title, motor = pair.summary(record), pair.wall, describe(pair, args.scenario), pair.motor_parameters
+        stepping = pair.stepping
     print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
@@ -137,7 +138,8 @@ def main(argv=None):
     )
     print(
         f"{title}; simulated {simulated:.2f} s in {wall:.2f} s wall of the co-simulation loop "
-        f"(real-time factor {simulated / wall:.0f}), step {steps.step:g} s{fine}, inputs {coupling}"
+        f"(real-time factor {simulated / wall:.0f}; the screen's fmi2DoStep {stepping[0]:.2f} s of it, the motor's "
+        f"{stepping[1]:.2f} s), step {steps.step:g} s{fine}, inputs {coupling}"
     )
     print(s)
     changed = {k for k in ("t_ramp", "t_dc") if case.motor_values().get(k, 0) > 0}

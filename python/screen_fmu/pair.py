@@ -55,6 +55,7 @@ class Pair:
             self.screen.close()
             raise
         self.wall = None  # the wall time of the last run's co-simulation loop, s
+        self.stepping = None  # of it, the time in each FMU's fmi2DoStep: (screen, motor), s
 
     def points(self):
         c = self.case
@@ -64,11 +65,12 @@ class Pair:
         """The co-simulation's Record (`master.run`'s columns); its loop's wall time in `wall`."""
         steps = self.case.steps
         run = master.Cosimulation(self.screen, self.motor, self.points(), steps.derivatives, progress=progress)
-        clock = time.perf_counter()
+        clock, stepping = time.perf_counter(), (self.screen.stepping, self.motor.stepping)
         if steps.fine_step is not None:
             self._fine_run_up(run)
         record = run.go(stop_when_reversed_after=self.case.t_off)
         self.wall = time.perf_counter() - clock
+        self.stepping = (self.screen.stepping - stepping[0], self.motor.stepping - stepping[1])
         return record
 
     def _fine_run_up(self, run):

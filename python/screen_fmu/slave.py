@@ -4,6 +4,7 @@ their modelDescriptions give them (`start_values`, the one reader of defaults)."
 
 import functools
 import shutil
+import time
 import types
 
 from fmpy import extract, read_model_description
@@ -41,6 +42,7 @@ class Slave:
             self.set(key, value)
         self.fmu.enterInitializationMode()
         self.fmu.exitInitializationMode()
+        self.stepping = 0.0  # wall time spent in fmi2DoStep so far, s
 
     def set(self, name, value):
         vr = [self.vr[name]]
@@ -61,7 +63,9 @@ class Slave:
         return self.fmu.getReal(refs)
 
     def step(self, t, h):
+        clock = time.perf_counter()
         self.fmu.doStep(currentCommunicationPoint=t, communicationStepSize=h)
+        self.stepping += time.perf_counter() - clock
 
     def port(self, names):
         """Fixed arrays for the variables `names`, read and written without new ctypes objects."""

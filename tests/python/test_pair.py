@@ -1,6 +1,7 @@
 """A case run through the pair (screen_fmu.pair): the fine step after the switch-on lasts through
 the run-up, to 95 % of the synchronous speed, when that takes longer than the fine window; a
-run-up within the window leaves the schedule as it is."""
+run-up within the window leaves the schedule as it is; the loop's wall time holds the time of
+each FMU's steps."""
 
 from dataclasses import replace
 
@@ -37,3 +38,11 @@ def test_a_run_up_within_the_fine_window_keeps_the_schedule():
     record, points, end = run(DEFAULT)
     assert end < DEFAULT.steps.fine_for
     assert np.array_equal(record.column("t"), points[: len(record.rows)])
+
+
+def test_the_loop_time_holds_each_fmus_steps():
+    with open_pair(replace(DEFAULT, supply=Supply(t_off=T_OFF), stop=STOP)) as pair:
+        pair.run()
+        screen, motor = pair.stepping
+        assert screen > 0.0 and motor > 0.0
+        assert screen + motor < pair.wall, "the loop's wall time holds both FMUs' fmi2DoStep"
