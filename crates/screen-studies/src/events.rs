@@ -1,5 +1,5 @@
-//! Where the events of steady operation fall (docs/performance.md, "The events of steady
-//! operation"): the time from each event to the next, the laws whose modes it changes, and
+//! Where the events of steady operation fall (docs/performance.md, "What is left of an event's
+//! cost"): the time from each event to the next, the laws whose modes it changes, and
 //! whether the right-hand side after it is the one before it. The
 //! run is the one of [`crate::scenarios::steady`]: the same integrator, settings and drive, its
 //! consistency rounds looked at through a system that passes everything on.
@@ -12,7 +12,7 @@ use screen_model::modes::{Modes, NG};
 use screen_model::rest::rest_state;
 use screen_model::state::*;
 use screen_model::system::{error_scale, Driven, ScreenSystem};
-use screen_model::{Model, ModelError, Params, Settings};
+use screen_model::{Method, Model, ModelError, ParamError, Params, Settings};
 
 use crate::scenarios::{Drive, ScenarioError};
 
@@ -94,6 +94,10 @@ impl<E: screen_model::system::Excitation> Hybrid<N, NG> for Logged<'_, E> {
 /// the events of the last 2 s.
 pub fn event_gaps(params: Params, settings: Settings, drive: Drive, duration: f64) -> Result<EventGaps, ScenarioError> {
     settings.validate().map_err(ModelError::Param)?;
+    if settings.method != Method::Events {
+        let reason = "must be the event integrator: rk4 locates no events";
+        return Err(ModelError::Param(ParamError { name: "method", value: 1.0, reason }).into());
+    }
     let model = Model::new(params).map_err(ModelError::Param)?;
     let (mut y, mut modes) = rest_state(&model);
     let scale = error_scale();
