@@ -16,6 +16,8 @@ use crate::state::{CONTACTS, LAYERS};
 /// A law of the machine with its place: the offset of its switching functions, of its bytes,
 /// and its elements' modes in [`Modes`].
 pub trait Member: Law {
+    /// The law's field in [`Modes`], its name in messages and reports.
+    const NAME: &'static str;
     /// Elements of the law in the machine.
     const ELEMENTS: usize;
     /// Index of the law's first switching function; element k's are the `FUNCTIONS` from
@@ -69,6 +71,7 @@ macro_rules! machine_laws {
         $(const _: () = assert!(<$law as Law>::FUNCTIONS <= crate::laws::MAX_FUNCTIONS);)*
 
         $(impl Member for $law {
+            const NAME: &'static str = stringify!($field);
             const ELEMENTS: usize = $count;
             const AT: usize = offset(FUNCTIONS, Place::$field as usize);
             const BYTE: usize = offset(ELEMENTS, Place::$field as usize);

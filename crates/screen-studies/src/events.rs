@@ -8,19 +8,15 @@ use std::cell::RefCell;
 
 use screen_model::integrate::{Dopri5, Failure, Hybrid};
 use screen_model::measure::running::WINDOW_TIME;
-use screen_model::modes::{Modes, NG};
-use screen_model::rest::rest_state;
+use screen_model::modes::{each_law, EachLaw, Member, Modes, NG};
 use screen_model::state::*;
 use screen_model::system::{error_scale, Driven, ScreenSystem};
-use screen_model::{Method, Model, ModelError, ParamError, Params, Settings};
+use screen_model::{Method, Model, ModelError, ParamError, Params, Settings, Simulator};
 
 use crate::scenarios::{Drive, ScenarioError};
 
 /// Bounds of the gaps counted, s: the location width of an event (1e-11 s) and decades above.
 pub const GAP_BOUNDS: [f64; 6] = [1e-11, 1e-9, 1e-7, 1e-6, 1e-5, 1e-4];
-
-/// The laws, in the order of [`EventGaps::by_law`].
-pub const LAWS: [&str; 4] = ["contact", "friction", "rope", "bearing"];
 
 /// The events of the steady window.
 #[derive(Clone, Debug, Default)]
@@ -28,8 +24,9 @@ pub struct EventGaps {
     pub events: usize,
     /// Events followed by the next one within each of [`GAP_BOUNDS`].
     pub within: [usize; GAP_BOUNDS.len()],
-    /// Events that change a mode of each law of [`LAWS`] (an event may change several).
-    pub by_law: [usize; LAWS.len()],
+    /// Events that change a mode of each law, by the law's name in the order of [`each_law`]
+    /// (an event may change several).
+    pub by_law: Vec<(&'static str, usize)>,
     /// Events after which the right-hand side is the one before, bit for bit: where the first
     /// stage of the next step could be the last of the step the event cut.
     pub continuous: usize,
@@ -98,19 +95,22 @@ pub fn event_gaps(params: Params, settings: Settings, drive: Drive, duration: f6
         let reason = "must be the event integrator: rk4 locates no events";
         return Err(ModelError::Param(ParamError { name: "method", value: 1.0, reason }).into());
     }
+    // The simulator's own start: its checks, and the rest state it starts from.
+    let start = Simulator::new(params, settings)?;
+    let (mut y, mut modes) = (*start.state(), *start.modes());
     let model = Model::new(params).map_err(ModelError::Param)?;
-    let (mut y, mut modes) = rest_state(&model);
     let scale = error_scale();
     let driven = |_: f64, omega: f64| drive(omega);
     let inner = ScreenSystem { model: &model, law_form: settings.law_form, excitation: Driven(&driven), scale: &scale };
     let sys = Logged { inner, log: RefCell::new(Vec::new()) };
     let mut integrator: Dopri5<N, NG> = Dopri5::new(settings.tolerance, settings.max_step);
     let mut t = 0.0;
-    let start = duration - WINDOW_TIME;
+    let window_start = duration - WINDOW_TIME;
     let fail = |t0: f64, failure| ScenarioError::Step(screen_model::StepError::Integration { t: t0, failure });
-    integrator.advance(&sys, &mut t, &mut y, &mut modes, start, &mut |_, _, _, _| {}).map_err(|f| fail(0.0, f))?;
+    let ignore = &mut |_: &Dopri5<N, NG>, _, _, _| {};
+    integrator.advance(&sys, &mut t, &mut y, &mut modes, window_start, ignore).map_err(|f| fail(0.0, f))?;
     sys.log.borrow_mut().clear();
-    integrator.advance(&sys, &mut t, &mut y, &mut modes, duration, &mut |_, _, _, _| {}).map_err(|f| fail(start, f))?;
+    integrator.advance(&sys, &mut t, &mut y, &mut modes, duration, ignore).map_err(|f| fail(window_start, f))?;
     let log = sys.log.into_inner();
     Ok(summarize(&log, WINDOW_TIME))
 }
@@ -123,17 +123,19 @@ fn summarize(log: &[Switching], window: f64) -> EventGaps {
             *count += usize::from(gap <= bound);
         }
     }
-    for Switching { before, after, continuous, .. } in log {
-        gaps.continuous += usize::from(*continuous);
-        let changed = [
-            before.contact != after.contact,
-            before.friction != after.friction,
-            before.rope != after.rope,
-            before.bearing != after.bearing,
-        ];
-        for (count, c) in gaps.by_law.iter_mut().zip(changed) {
-            *count += usize::from(c);
-        }
-    }
+    gaps.continuous = log.iter().filter(|s| s.continuous).count();
+    let mut by_law = ByLaw(log, Vec::new());
+    each_law(&mut by_law);
+    gaps.by_law = by_law.1;
     gaps
+}
+
+/// The events that change a mode of each law.
+struct ByLaw<'a>(&'a [Switching], Vec<(&'static str, usize)>);
+
+impl EachLaw for ByLaw<'_> {
+    fn law<L: Member>(&mut self) {
+        let changed = self.0.iter().filter(|s| L::of(&s.before) != L::of(&s.after)).count();
+        self.1.push((L::NAME, changed));
+    }
 }

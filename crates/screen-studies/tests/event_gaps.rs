@@ -19,6 +19,7 @@ fn the_log_counts_the_runs_own_events() {
     assert_eq!(gaps.events as f64, run.events_per_second * gaps.window);
     assert!(gaps.within.windows(2).all(|w| w[0] <= w[1]), "{:?} within {GAP_BOUNDS:?}", gaps.within);
     assert!(gaps.within[GAP_BOUNDS.len() - 1] < gaps.events);
-    assert!(gaps.by_law.iter().sum::<usize>() >= gaps.events, "every event switches a law: {:?}", gaps.by_law);
+    let switched: usize = gaps.by_law.iter().map(|(_, n)| n).sum();
+    assert!(switched >= gaps.events, "every event switches a law: {:?}", gaps.by_law);
     assert!(gaps.continuous <= gaps.events);
 }

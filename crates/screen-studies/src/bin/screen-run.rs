@@ -8,7 +8,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use drives::{InductionMotor, Kloss, Machine, Mains, Program};
 use screen_model::{state, Method, Params, Settings, Simulator};
 use screen_studies::coupled::CoupledRun;
-use screen_studies::events::{event_gaps, GAP_BOUNDS, LAWS};
+use screen_studies::events::{event_gaps, GAP_BOUNDS};
 use screen_studies::paper;
 use screen_studies::scenarios::{increased_resistance, minimal_half_turn_moment, steady, transient, transient_of};
 
@@ -183,7 +183,7 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
             );
             let within: Vec<String> = GAP_BOUNDS.iter().zip(e.within).map(|(b, n)| format!("{b:.0e} s: {n}")).collect();
             println!("followed by the next within {}", within.join(", "));
-            let by_law: Vec<String> = LAWS.iter().zip(e.by_law).map(|(law, n)| format!("{law} {n}")).collect();
+            let by_law: Vec<String> = e.by_law.iter().map(|(law, n)| format!("{law} {n}")).collect();
             println!("switching modes of: {}", by_law.join(", "));
             println!("right-hand side the same after as before: {} events", e.continuous);
         }
