@@ -92,6 +92,14 @@ fn rows<'a>(csv: &'a str, fmus: &[&Fmu]) -> Result<(Coded<'a>, Vec<&'a str>), St
     Ok((rows, names))
 }
 
+/// What code 0 selects.
+const DEFAULTS: &str = "the defaults";
+
+/// Each code with its name: `(0, "the defaults")`, then the presets from 1.
+fn coded<'a>(names: &'a [&'a str]) -> impl Iterator<Item = (usize, &'a str)> {
+    (0..).zip(std::iter::once(DEFAULTS).chain(names.iter().copied()))
+}
+
 /// Checks that the `preset` variable offers codes 0 (the defaults) to the number of presets
 /// and that its description lists each as `code: name` (`0: the defaults`), and no code beyond.
 fn check_selector(selector: &Selector, names: &[&str]) -> Result<(), String> {
@@ -103,8 +111,7 @@ fn check_selector(selector: &Selector, names: &[&str]) -> Result<(), String> {
         ));
     }
     let listed = |code: usize, name: &str| selector.description.contains(&format!("{code}: {name}"));
-    let mut codes = (0..).zip(std::iter::once(&"the defaults").chain(names));
-    if let Some((code, name)) = codes.find(|(code, name)| !listed(*code, name)) {
+    if let Some((code, name)) = coded(names).find(|&(code, name)| !listed(code, name)) {
         return Err(format!("the preset variable's description must list preset {code} as \"{code}: {name}\""));
     }
     let beyond = format!("{}: ", count + 1);
@@ -115,8 +122,9 @@ fn check_selector(selector: &Selector, names: &[&str]) -> Result<(), String> {
 }
 
 /// Checks `csv` against `own`, the FMU the code is for, and the `others` its rows may also
-/// name, and `own`'s `selector`; returns the Rust source of the table of presets: `NAMES`, and
-/// the `ROWS` of `own` as `Row { code, var, value }` (the includer defines `Row` and `Var`).
+/// name, and `own`'s `selector`; returns the Rust source of the table of presets: `NAMES`,
+/// `DEFAULTS` (what code 0 selects), the `LISTING` of codes and names for messages, and the
+/// `ROWS` of `own` as `Row { code, var, value }` (the includer defines `Row` and `Var`).
 pub fn generate(csv: &str, own: &Fmu, others: &[&Fmu], selector: &Selector) -> Result<String, String> {
     let fmus: Vec<&Fmu> = std::iter::once(own).chain(others.iter().copied()).collect();
     let (rows, names) = rows(csv, &fmus)?;
@@ -125,6 +133,13 @@ pub fn generate(csv: &str, own: &Fmu, others: &[&Fmu], selector: &Selector) -> R
     out.push_str("/// The presets by their `preset` code less one (0 is the defaults).\n");
     let quoted: Vec<String> = names.iter().map(|n| format!("{n:?}")).collect();
     let _ = writeln!(out, "pub const NAMES: [&str; {}] = [{}];\n", names.len(), quoted.join(", "));
+    let _ = writeln!(out, "/// What code 0 selects.\npub const DEFAULTS: &str = {DEFAULTS:?};\n");
+    let listing: Vec<String> = coded(&names).map(|(code, name)| format!("{code}: {name}")).collect();
+    let _ = writeln!(
+        out,
+        "/// The codes and their names, for messages.\npub const LISTING: &str = {:?};\n",
+        listing.join(", ")
+    );
     let _ = writeln!(out, "/// The rows of the {} FMU, each with its preset's code.", own.name);
     out.push_str("pub const ROWS: &[Row] = &[\n");
     for (code, r) in rows.iter().filter(|(_, r)| r.fmu == own.name) {

@@ -12,19 +12,10 @@ pub struct Row {
 
 include!(concat!(env!("OUT_DIR"), "/presets.rs"));
 
-/// What code 0 selects.
-const DEFAULTS: &str = "the defaults";
-
 /// The name of the preset `code` selects ("the defaults" for 0), or `None` if it selects none.
 pub fn name(code: i32) -> Option<&'static str> {
     match usize::try_from(code).ok()? {
         0 => Some(DEFAULTS),
         i => NAMES.get(i - 1).copied(),
     }
-}
-
-/// The codes and their names, for messages: `0: the defaults, 1: paper_fit`.
-pub fn listing() -> String {
-    let codes = (0..).zip(std::iter::once(DEFAULTS).chain(NAMES));
-    codes.map(|(code, name)| format!("{code}: {name}")).collect::<Vec<_>>().join(", ")
 }

@@ -21,7 +21,7 @@ fn field(var: Var) -> Result<fn(&mut Values) -> &mut f64, ScreenError> {
 /// says what it set.
 pub fn apply(code: i32, values: &mut Values) -> Result<String, ScreenError> {
     let Some(name) = preset_table::name(code) else {
-        let codes = preset_table::listing();
+        let codes = preset_table::LISTING;
         return Err(ScreenError::Preset(format!("preset = {code} names no preset ({codes})")));
     };
     let mut defaults = Values::default();
