@@ -11,7 +11,7 @@ const STEPS: usize = 2500;
 /// The program: on at 0.5 s, off at 1.5 s, DC braking until 2 s.
 const PROGRAM: [(&str, f64); 3] = [("t_on", 0.5), ("t_off", 1.5), ("t_dc", 0.5)];
 /// Its instants: switch-on, switch-off, the end of DC braking.
-const INSTANTS: [f64; 3] = [0.5, 1.5, 2.0];
+const INSTANTS: [f64; 3] = [PROGRAM[0].1, PROGRAM[1].1, PROGRAM[1].1 + PROGRAM[2].1];
 
 /// The steps of a master: equal, or shortened by 1e-13 to 3e-13 of a step (a master that
 /// computes its steps from a grid of its own), so that their sum lags the instants.
