@@ -10,6 +10,8 @@ points: finer from the start and from each switching instant of the supply progr
 from dataclasses import dataclass, field, replace
 
 from screen_fmu import master
+from screen_fmu.paths import SCREEN_FMU
+from screen_fmu.slave import start_values
 
 # The motor FMU's drive_model values: the Kloss law, the single-cage and the double-cage dq model.
 DRIVE_MODELS = {"kloss": 1, "dq": 2, "double-cage": 3}
@@ -96,6 +98,10 @@ class Case:
 
     def screen_values(self):
         return self.machine.values(self.t_off)
+
+    def screen_parameters(self, screen_fmu=SCREEN_FMU):
+        """Every screen parameter of the case: its start values over the FMU's defaults."""
+        return {**start_values(screen_fmu), **self.screen_values()}
 
     def motor_values(self):
         return {"drive_model": DRIVE_MODELS[self.drive.model], **self.supply.values(), **self.drive.parameters}

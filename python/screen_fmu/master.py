@@ -32,9 +32,15 @@ class Record:
 
     names: list
     rows: list = field(default_factory=list)
+    # np.array(rows), made again only when rows were appended since (they are only appended):
+    # the summary reads a dozen columns of one record. Read-only, as every caller shares it.
+    _array: np.ndarray | None = field(default=None, init=False, repr=False, compare=False)
 
     def array(self):
-        return np.array(self.rows)
+        if self._array is None or len(self._array) != len(self.rows):
+            self._array = np.array(self.rows)
+            self._array.flags.writeable = False
+        return self._array
 
     def column(self, name):
         return self.array()[:, self.names.index(name)]
@@ -69,10 +75,14 @@ def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
     points = [0.0]
     for a, b in zip(edges[:-1], edges[1:]):
         fine = any(s <= a < s + fine_for for s in fine_from)
-        h = fine_step if fine else step
-        n = max(1, int(round((b - a) / h)))
-        points.extend(a + (b - a) * np.arange(1, n + 1) / n)
+        points.extend(segment(a, b, fine_step if fine else step))
     return np.array(points)
+
+
+def segment(a, b, h):
+    """The points after `a` up to `b`, evenly spaced, the whole number of steps nearest to `h` apart."""
+    n = max(1, int(round((b - a) / h)))
+    return a + (b - a) * np.arange(1, n + 1) / n
 
 
 def run(

@@ -45,7 +45,7 @@ class Pair:
 
     def __init__(self, case, screen_fmu=SCREEN_FMU, motor_fmu=MOTOR_FMU):
         self.case = case.resolved(start_values(motor_fmu))
-        self.screen_parameters = {**start_values(screen_fmu), **self.case.screen_values()}
+        self.screen_parameters = self.case.screen_parameters(screen_fmu)
         self.motor_parameters = {**start_values(motor_fmu), **self.case.motor_values()}
         self.motor_defaults = start_values(motor_fmu)
         self.screen = Slave(screen_fmu, "screen", self.case.screen_values())
@@ -83,7 +83,9 @@ class Pair:
         if window_end >= t_off:
             return
         run.go(pause_when=lambda t, omega: t >= window_end - 1e-9)
-        if np.any(np.abs(run.record.column("omega")) >= target) or abs(run.values[run.omega_index]) >= target:
+        # ended at a recorded point, or at the paused one (not yet recorded)
+        ended = not math.isnan(run_up_end(run.record, self.motor_parameters))
+        if ended or abs(run.values[run.omega_index]) >= target:
             return
         after_off = run.points[run.points > t_off + 1e-9]
         now = float(run.points[run.k])
@@ -91,8 +93,7 @@ class Pair:
         run.reschedule(np.concatenate([run.points[: run.k + 1], fine, after_off]))
         run.go(pause_when=lambda t, omega: abs(omega) >= target or t >= t_off - 1e-9)
         now = float(run.points[run.k])
-        n = max(1, int(round((t_off - now) / steps.step)))
-        coarse = now + (t_off - now) * np.arange(1, n + 1) / n if t_off - now > 1e-9 else []
+        coarse = master.segment(now, t_off, steps.step) if t_off - now > 1e-9 else []
         run.reschedule(np.concatenate([run.points[: run.k + 1], coarse, after_off]))
 
     def summary(self, record):

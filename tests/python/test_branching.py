@@ -52,7 +52,6 @@ def test_a_branch_from_a_saved_point_is_the_run_switched_off_there(fmu_path, mot
         motor.close()
     assert early.rows == alone(fmu_path, motor_path, EARLY)
     assert late.rows == alone(fmu_path, motor_path, LATE)
-    t = np.array([r[0] for r in early.rows])
-    moment = np.array([r[1] for r in early.rows])
+    t, moment = early.column("t"), early.column("M")
     assert np.all(moment[t >= EARLY] == 0.0) and np.all(moment[t < EARLY] != 0.0), "off at the branch's time"
     assert early.rows[: len(late.rows)] != late.rows, "the branches differ"

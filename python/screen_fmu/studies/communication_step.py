@@ -29,7 +29,7 @@ import numpy as np
 from screen_fmu import libcosim, master, measure
 from screen_fmu.case import DEFAULT, Drive, Steps, Supply
 from screen_fmu.pair import open_pair
-from screen_fmu.paths import MOTOR_FMU, ROOT, SCREEN_FMU
+from screen_fmu.paths import MOTOR_FMU, ROOT
 from screen_fmu.slave import start_values
 from screen_fmu.summary import Summary
 
@@ -69,14 +69,9 @@ def monolithic_output(motor, *options):
 def monolithic(case):
     """The monolithic reference's summary figures (the screen's running measures) of `case`
     (its machine, drive model, switch-off and stop time; a `pair.Pair`'s resolved case)."""
-    screen = case_values(case)
+    screen = case.screen_parameters()
     options = ["--feed", str(screen["feed_ratio"]), "--unbalance", str(screen["m_n"]), "--t-off", str(case.t_off)]
     return json.loads(monolithic_output(case.drive.model, *options, "--summary", "--stop", str(case.stop)))
-
-
-def case_values(case):
-    """The screen's start values of `case` over its FMU's defaults."""
-    return {**start_values(SCREEN_FMU), **case.screen_values()}
 
 
 def sampling(motor, feed, t_off):
@@ -115,7 +110,7 @@ def fmpy(c, steps):
 def on_libcosim(c, step_ns):
     """The summary figures of libcosim's run of case `c` at `step_ns`."""
     record = libcosim.run(step_ns, c.stop, c.screen_values(), c.motor_values(), stop_when_reversed_after=c.t_off)
-    return Summary.of(record, c.t_off, case_values(c)).flat()
+    return Summary.of(record, c.t_off, c.screen_parameters()).flat()
 
 
 def deviation(m, reference):
@@ -142,7 +137,7 @@ def main():
     p.add_argument("--sampling", action="store_true", help="the monolithic run measured from sampled records")
     a = p.parse_args()
     c = case(a.motor, a.feed)
-    screen = case_values(c)
+    screen = c.screen_parameters()
     if a.sampling:
         sampling(a.motor, screen["feed_ratio"], c.t_off)
         return
