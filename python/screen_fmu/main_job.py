@@ -33,8 +33,6 @@ from screen_fmu.pair import open_pair, run_up_end
 from screen_fmu.paths import ROOT
 from screen_fmu.scenarios import scenario
 
-STEPS = Steps()  # the recommended communication steps
-
 
 def parse(argv):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -50,11 +48,12 @@ def parse(argv):
     p.add_argument("--unbalance", type=float, help="m_n in kg: 11 or 20 (default: the screen FMU's)")
     p.add_argument("--t-off", type=float, help="supply off, s (default: the motor FMU's)")
     p.add_argument("--stop", type=float, default=DEFAULT.stop, help="latest stop time, s")
+    steps = DEFAULT.steps  # the recommended communication steps
     p.add_argument(
         "--step",
         type=float,
-        help=f"communication step throughout, s (default: {1e3 * STEPS.step:g} ms, and {1e3 * STEPS.fine_step:g} ms "
-        f"for {STEPS.fine_for:g} s from the start and after each switching of the supply, and through the run-up)",
+        help=f"communication step throughout, s (default: {1e3 * steps.step:g} ms, and {1e3 * steps.fine_step:g} ms "
+        f"for {steps.fine_for:g} s from the start and after each switching of the supply, and through the run-up)",
     )
     p.add_argument("--hold", action="store_true", help="hold the inputs over a step (no output derivatives)")
     p.add_argument("--out", type=Path, default=ROOT / "out", help="folder for the CSV and the PNG")
@@ -124,12 +123,12 @@ def main(argv=None):
     print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
-    main_plot.plot(record, s.t_off, motor, case.steps, title, png_path)
+    end = run_up_end(record, motor)  # a run-up beyond the fine window ran at the fine step (pair.RUN_UP)
+    main_plot.plot(record, s.t_off, motor, case.steps, end, title, png_path)
     print(f"wrote {csv_path}")
     simulated = record.column("t")[-1]
     steps = case.steps
     coupling = "extrapolated with output derivatives" if steps.derivatives else "held"
-    end = run_up_end(record, motor)  # a run-up beyond the fine window ran at the fine step (pair.RUN_UP)
     longer = f", to {end:.2f} s through the run-up" if end > motor["t_on"] + steps.fine_for else ""
     fine = (
         f" ({steps.fine_step:g} s for {steps.fine_for:g} s after each supply switching{longer})"

@@ -7,7 +7,7 @@ suspension's resonances that sets the start-up maxima."""
 import numpy as np
 
 from screen_fmu import plotting
-from screen_fmu.pair import RUN_UP, run_up_end
+from screen_fmu.pair import RUN_UP
 
 PANELS = [
     ([("omega", "omega")], "omega [rad/s]"),
@@ -17,9 +17,9 @@ PANELS = [
 ]
 
 
-def run_up_window(record, motor, steps):
-    """From the switch-on to the end of the run-up or of the fine window, the later."""
-    t_on, end = motor["t_on"], run_up_end(record, motor)
+def run_up_window(motor, steps, end):
+    """From the switch-on to the end of the run-up (`end`) or of the fine window, the later."""
+    t_on = motor["t_on"]
     fine_end = t_on + (steps.fine_for if steps.fine_step is not None else 0.0)
     return t_on, max(fine_end, end) if np.isfinite(end) else fine_end
 
@@ -39,11 +39,12 @@ def run_up_panel(ax, record, window, end):
     ax.legend(loc="upper right", fontsize=8)
 
 
-def plot(record, t_off, motor, steps, title, path):
+def plot(record, t_off, motor, steps, end, title, path):
     """The whole run's panels, phases shaded, and the run-up's (`motor`: the motor's parameters
-    by name, `steps`: the case's communication steps), written to `path`."""
+    by name, `steps`: the case's communication steps, `end`: the run-up's end,
+    `pair.run_up_end`), written to `path`."""
     t = record.column("t")
-    window = run_up_window(record, motor, steps)
+    window = run_up_window(motor, steps, end)
     fig = plotting.pyplot().figure(figsize=(10, 12))
     grid = fig.add_gridspec(len(PANELS) + 1, 1, height_ratios=[1] * len(PANELS) + [1.4])
     axes = [fig.add_subplot(grid[0])]
@@ -62,6 +63,6 @@ def plot(record, t_off, motor, steps, title, path):
         ax.grid(alpha=0.3)
         ax.legend(loc="upper right", fontsize=8)
     axes[-1].set_xlabel("t [s]")
-    run_up_panel(fig.add_subplot(grid[len(PANELS)]), record, window, run_up_end(record, motor))
+    run_up_panel(fig.add_subplot(grid[len(PANELS)]), record, window, end)
     fig.suptitle(title)
     plotting.save(fig, path)
