@@ -16,7 +16,7 @@ import zipfile
 from xml.sax.saxutils import quoteattr
 
 from package_fmu import write_archive
-from screen_fmu.paths import FMU_DIR as FMU
+from screen_fmu.paths import FMU_DIR, MOTOR_FMU, SCREEN_FMU
 from screen_fmu.scenarios import PAPER_CASES, paper_name, scenario
 from screen_fmu.slave import start_values
 
@@ -42,12 +42,12 @@ SYSTEM = "The suspended screen driven by its induction motor: the moment-speed l
 
 def default_case():
     """The name of the paper's case of the screen FMU's default m_n and feed_ratio."""
-    start = start_values(FMU / "SuspendedScreen.fmu")
+    start = start_values(SCREEN_FMU)
     return paper_name(start["m_n"], start["feed_ratio"])
 
 
 def model_description(fmu):
-    with zipfile.ZipFile(FMU / f"{fmu}.fmu") as z:
+    with zipfile.ZipFile(FMU_DIR / f"{fmu}.fmu") as z:
         return ET.fromstring(z.read("modelDescription.xml"))
 
 
@@ -144,7 +144,7 @@ def parameter(name, value):
 
 def parameter_set(case):
     """The start values of the main job's scenario `case`, by component."""
-    start = scenario(case).resolved(start_values(FMU / "InductionMotor.fmu"))
+    start = scenario(case).resolved(start_values(MOTOR_FMU))
     values = {"screen": start.screen_values(), "motor": start.motor_values()}
     lines = [parameter(f"{c}.{k}", v) for c in values for k, v in sorted(values[c].items())]
     return (
@@ -156,7 +156,7 @@ def parameter_set(case):
 def main(output):
     entries = {"SystemStructure.ssd": system_description().encode()}
     for _, fmu, _, _ in COMPONENTS:
-        entries[f"resources/{fmu}.fmu"] = (FMU / f"{fmu}.fmu").read_bytes()
+        entries[f"resources/{fmu}.fmu"] = (FMU_DIR / f"{fmu}.fmu").read_bytes()
     for m_n, feed in PAPER_CASES:
         case = paper_name(m_n, feed)
         entries[f"resources/{case}.ssv"] = parameter_set(case).encode()

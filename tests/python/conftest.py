@@ -8,13 +8,13 @@ import pytest
 from fmpy import read_model_description
 from fmpy.validation import validate_fmu
 
-from screen_fmu.paths import ROOT
+from screen_fmu.paths import FMU_DIR
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"
 
 
 def built(name):
-    path = ROOT / "target" / "fmu" / f"{name}.fmu"
+    path = FMU_DIR / f"{name}.fmu"
     assert path.exists(), f"{path} is missing: run scripts/build-fmus first"
     return str(path)
 

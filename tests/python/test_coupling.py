@@ -17,10 +17,10 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import ROOT
 from kloss import kloss
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS, Steps
+from screen_fmu.paths import ROOT
 from screen_fmu.slave import Slave
 from screen_fmu.studies import communication_step
 

@@ -3,7 +3,7 @@ case and prints its summary, the main job's figures."""
 
 import re
 
-from conftest import ROOT
+from screen_fmu.paths import ROOT
 
 
 def test_the_readmes_example_runs_and_prints_the_default_summary(fmu_path, motor_path, capsys):

@@ -18,8 +18,9 @@ import numpy as np
 import pytest
 from fmpy.util import read_csv
 
-from conftest import ROOT, built
+from conftest import built
 from screen_fmu.master import SCREEN_MEASURES
+from screen_fmu.paths import ROOT
 
 # Per column: the largest difference accepted (SI units). About 1 % of each quantity's swing
 # in steady operation, and of the energies over the run.

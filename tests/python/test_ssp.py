@@ -16,15 +16,14 @@ import pytest
 from fmpy.ssp.simulation import simulate_ssp
 from fmpy.ssp.ssd import read_ssd, read_ssv
 
-from conftest import ROOT
 from screen_fmu import open_pair
 from screen_fmu.case import Steps
 from screen_fmu.measure import amplitude_per_revolution
-from screen_fmu.paths import MOTOR_FMU
+from screen_fmu.paths import FMU_DIR, MOTOR_FMU, ROOT
 from screen_fmu.scenarios import PAPER_CASES, paper_name, scenario
 from screen_fmu.slave import start_values
 
-SSP = ROOT / "target" / "fmu" / "ScreenDrive.ssp"
+SSP = FMU_DIR / "ScreenDrive.ssp"
 STOP, STEP, WINDOW = 12.0, 1e-3, 2.0
 QUANTITIES = ["x", "y", "alpha", "phi", "omega"]
 SSD = "{http://ssp-standard.org/SSP1/SystemStructureDescription}"

@@ -5,7 +5,8 @@ import sys
 
 from fmpy import read_model_description
 
-from conftest import ROOT, check_package
+from conftest import check_package
+from screen_fmu.paths import FMU_DIR, MOTOR_FMU, ROOT
 
 
 def test_fmpy_finds_no_problems_and_the_package_is_complete(fmu_path):
@@ -13,7 +14,7 @@ def test_fmpy_finds_no_problems_and_the_package_is_complete(fmu_path):
 
 
 def test_packaging_is_reproducible(fmu_path, tmp_path):
-    messages = [ROOT / "target" / "fmu" / f"SuspendedScreen{platform}.cargo.json" for platform in ("", ".win64")]
+    messages = [FMU_DIR / f"SuspendedScreen{platform}.cargo.json" for platform in ("", ".win64")]
     copies = [tmp_path / "a.fmu", tmp_path / "b.fmu"]
     for copy in copies:
         subprocess.run(
@@ -25,6 +26,6 @@ def test_packaging_is_reproducible(fmu_path, tmp_path):
 
 def test_the_version_has_its_changelog_entry(fmu_path):
     changelog = (ROOT / "CHANGELOG.md").read_text()
-    for path in (fmu_path, ROOT / "target" / "fmu" / "InductionMotor.fmu"):
+    for path in (fmu_path, MOTOR_FMU):
         version = read_model_description(str(path)).version
         assert f"\n## {version}\n" in changelog, f"{path}: version {version} has no section in CHANGELOG.md"
