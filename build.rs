@@ -1,8 +1,16 @@
 //! Generates into OUT_DIR, each from its one source of truth: the variable table of the
 //! SuspendedScreen FMU and the modelDescription.xml to package (with its GUID), from
-//! modelDescription/SuspendedScreen.xml; the table of presets, from data/presets.csv, checked
-//! against that modelDescription and the InductionMotor FMU's (`build/presets.rs`).
+//! modelDescription/SuspendedScreen.xml and the build's feed layout (`SCREEN_LAYOUT`,
+//! `build/layout_xml.rs`), with the homes of the layout's variables (`layout_homes.rs`); the
+//! table of presets, from data/presets.csv, checked against that modelDescription and the
+//! InductionMotor FMU's (`build/presets.rs`).
 
+#[path = "crates/screen-model/build/layout.rs"]
+mod layout;
+#[path = "build/layout_homes.rs"]
+mod layout_homes;
+#[path = "build/layout_xml.rs"]
+mod layout_xml;
 #[path = "build/presets.rs"]
 mod presets;
 
@@ -36,7 +44,13 @@ fn fmu<'a>(name: &'a str, checked: &'a Checked) -> Fmu<'a> {
 }
 
 fn generate(out_dir: &Path) -> Result<(), String> {
-    let screen = codegen::generate(Path::new(SCREEN), out_dir)?;
+    let layout = layout::Layout::of_build()?;
+    let paper = std::fs::read_to_string(SCREEN).map_err(|e| format!("{SCREEN}: {e}"))?;
+    let xml = layout_xml::generate(&paper, layout);
+    let source = format!("{SCREEN} for the {} layout", layout.name());
+    let screen = codegen::generate_text(&xml, &source, out_dir)?;
+    let homes = out_dir.join("layout_homes.rs");
+    std::fs::write(&homes, layout_homes::generate(layout)).map_err(|e| format!("{}: {e}", homes.display()))?;
     let motor = codegen::read(Path::new(MOTOR))?;
     let preset =
         screen.variables.iter().find(|v| v.name == "preset").ok_or_else(|| format!("{SCREEN}: no variable preset"))?;

@@ -246,7 +246,7 @@
     <ScalarVariable name="M_r" valueReference="114" causality="parameter" variability="fixed" description="M_r: constant part of the bearing resistance (0.2 or 0.3 for the first-half-turn study)">
       <Real unit="N.m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="feed_ratio" valueReference="115" causality="parameter" variability="fixed" description="feed_ratio: feed mass as a fraction of m_o, split evenly over 16 elements">
+    <ScalarVariable name="feed_ratio" valueReference="115" causality="parameter" variability="fixed" description="feed_ratio: feed mass m_f as a fraction of m_o, split over the columns by feed_share_j and evenly over each column's four layers">
       <Real unit="1" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="k0" valueReference="116" causality="parameter" variability="fixed" description="k0: contact stiffness between the sieve and feed layer 1">
@@ -340,6 +340,18 @@
     <ScalarVariable name="preset" valueReference="208" causality="parameter" variability="fixed" description="preset: a named set of screen parameters from data/presets.csv, applied when set (logged under logEvents). 0: the defaults of docs/model.md; 1: paper_fit, fitted to the paper's Tables 1-2, steady amplitudes and coasting times (docs/paper-reproduction.md; its drive constants are the motor FMU's, applied by scripts/main.py --scenario paper_fit). It sets every parameter some preset covers (0: back to the defaults); parameters set after it change them further">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
+    <ScalarVariable name="feed_share1" valueReference="209" causality="parameter" variability="fixed" description="feed_share_1: the share of the feed that column 1 (at the discharge end) carries, its elements each feed_share_1·feed_ratio·m_o/4; the shares must sum to 1 (checked when initialization ends)">
+      <Real unit="1" start="0.25" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="feed_share2" valueReference="210" causality="parameter" variability="fixed" description="feed_share_2: the share of the feed that column 2 carries, its elements each feed_share_2·feed_ratio·m_o/4; the shares must sum to 1 (checked when initialization ends)">
+      <Real unit="1" start="0.25" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="feed_share3" valueReference="211" causality="parameter" variability="fixed" description="feed_share_3: the share of the feed that column 3 carries, its elements each feed_share_3·feed_ratio·m_o/4; the shares must sum to 1 (checked when initialization ends)">
+      <Real unit="1" start="0.25" min="0" max="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="feed_share4" valueReference="212" causality="parameter" variability="fixed" description="feed_share_4: the share of the feed that column 4 (at the feed end) carries, its elements each feed_share_4·feed_ratio·m_o/4; the shares must sum to 1 (checked when initialization ends)">
+      <Real unit="1" start="0.25" min="0" max="1"/>
+    </ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
@@ -401,49 +413,49 @@
       <Unknown index="88" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91"/>
-      <Unknown index="5" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91"/>
-      <Unknown index="6" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91"/>
+      <Unknown index="4" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91 92 93 94 95"/>
+      <Unknown index="5" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91 92 93 94 95"/>
+      <Unknown index="6" dependencies="47 49 52 53 54 55 56 57 58 62 69 70 90 91 92 93 94 95"/>
       <Unknown index="7" dependencies="58"/>
       <Unknown index="8" dependencies=""/>
       <Unknown index="9" dependencies=""/>
       <Unknown index="10" dependencies=""/>
       <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75 90 91"/>
-      <Unknown index="13" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75 90 91"/>
-      <Unknown index="14" dependencies="1 2 3 47 48 49 50 52 58 59 62 65 69 70 75 89 90 91"/>
-      <Unknown index="15" dependencies="1 2 3 47 58 62 65 70 75"/>
+      <Unknown index="12" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75 90 91 92 93 94 95"/>
+      <Unknown index="13" dependencies="1 2 3 47 49 52 53 54 55 56 57 58 59 62 69 70 75 90 91 92 93 94 95"/>
+      <Unknown index="14" dependencies="1 2 3 47 48 49 50 52 58 59 62 65 69 70 75 89 90 91 92 93 94 95"/>
+      <Unknown index="15" dependencies="1 2 3 47 58 62 65 70 75 92 93 94 95"/>
       <Unknown index="16" dependencies=""/>
       <Unknown index="17" dependencies=""/>
       <Unknown index="18" dependencies=""/>
       <Unknown index="19" dependencies=""/>
       <Unknown index="20" dependencies=""/>
-      <Unknown index="21" dependencies="47 49 50 52 53 54 55 56 57 58 62 63 64 69 70 90 91"/>
+      <Unknown index="21" dependencies="47 49 50 52 53 54 55 56 57 58 62 63 64 69 70 90 91 92 93 94 95"/>
       <Unknown index="22" dependencies=""/>
       <Unknown index="23" dependencies=""/>
       <Unknown index="24" dependencies=""/>
       <Unknown index="25" dependencies=""/>
       <Unknown index="26" dependencies=""/>
-      <Unknown index="27" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70 90 91"/>
-      <Unknown index="28" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70 90 91"/>
-      <Unknown index="29" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70 90 91"/>
-      <Unknown index="30" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70 90 91"/>
-      <Unknown index="31" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="32" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="33" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="34" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="35" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="36" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="37" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="38" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="39" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="40" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="41" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91"/>
-      <Unknown index="42" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91"/>
-      <Unknown index="43" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70 90 91"/>
-      <Unknown index="44" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70 90 91"/>
-      <Unknown index="45" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70 90 91"/>
-      <Unknown index="46" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70 90 91"/>
+      <Unknown index="27" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="28" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="29" dependencies="47 49 52 53 54 55 56 57 58 62 63 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="30" dependencies="47 49 52 53 54 55 56 57 58 62 63 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="31" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="32" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="33" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="34" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="35" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="36" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="37" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="38" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="39" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="40" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="41" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="42" dependencies="47 49 52 53 54 55 56 57 58 62 63 64 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="43" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70 90 91 92 93 94 95"/>
+      <Unknown index="44" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="45" dependencies="47 49 52 53 54 55 56 57 58 62 67 69 70 90 91 92 93 94 95"/>
+      <Unknown index="46" dependencies="47 49 52 53 54 55 56 57 58 62 68 69 70 90 91 92 93 94 95"/>
       <Unknown index="51" dependencies="49 50 89 91"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>

@@ -4,7 +4,12 @@ binaries/<platform>/, documentation/index.html rendered from docs/fmu/<model>.ht
 reference result of the default experiment, docs/fmu/<model>_ref.csv with its input
 docs/fmu/<model>_in.csv, under documentation/ (so that any importer can check itself against it).
 
-usage: package_fmu.py MODEL OUTPUT.fmu CARGO_MESSAGES...
+usage: package_fmu.py [--layout CxL] MODEL OUTPUT.fmu CARGO_MESSAGES...
+
+With --layout, the builds are of MODEL's cdylib for that feed layout (SCREEN_LAYOUT): the FMU is
+MODEL_CxL (its binaries so named), its page is MODEL's with the layout's, its input MODEL's, and
+its reference result target/fmu/MODEL_CxL_ref.csv, the layout's own run of that input (made by
+scripts/build-fmus; the FMU goes without one until it exists).
 """
 
 import html
@@ -65,34 +70,56 @@ def variable_table(title, rows):
     return f"<h2>{title}</h2>\n<table>\n<tr>{header}</tr>\n{rows}\n</table>"
 
 
-def documentation(model, description_xml):
-    """docs/fmu/page.html around the model's own docs/fmu/<model>.html, with its GUID and the
-    tables of its variables from the modelDescription."""
+# The paper's 4 × 4 as docs/fmu/SuspendedScreen.html describes it, and a layout's words for it.
+PAPER_LAYOUT = ("four layers of four columns", "<code>p = (−d2, −d1, +d1, +d2)</code>")
+
+
+def layout_words(layout):
+    columns, layers = layout.split("x")
+    return (
+        f"{layers} layers of {columns} columns",
+        f"the centres of {columns} equal segments of <code>riddle_length</code> about <code>d0</code>",
+    )
+
+
+def documentation(model, page_of, description_xml, layout=None):
+    """docs/fmu/page.html around the page docs/fmu/<page_of>.html, with the FMU's name, its
+    GUID, the tables of its variables from the modelDescription and, for a layout, its words."""
     root = ET.fromstring(description_xml)
     tables = [
         variable_table("Interface", variable_rows(root, {"input", "output"})),
         variable_table("Parameters", variable_rows(root, {"parameter"})),
     ]
-    body = (Path("docs/fmu") / f"{model}.html").read_text().rstrip("\n")
+    body = (Path("docs/fmu") / f"{page_of}.html").read_text().rstrip("\n")
     body = body.replace("@GUID@", html.escape(root.get("guid"))).replace("@VARIABLES@", "\n\n".join(tables))
+    if layout:
+        for paper, words in zip(PAPER_LAYOUT, layout_words(layout), strict=True):
+            body = body.replace(paper, words)
+    body = body.replace(f"<h1>{page_of}</h1>", f"<h1>{html.escape(model)}</h1>")
     page = (Path("docs/fmu") / "page.html").read_text()
     return page.replace("@MODEL@", html.escape(model)).replace("@BODY@", body)
 
 
-def main(model, output, *messages):
+def main(library_name, output, *messages, layout=None):
+    model = f"{library_name}_{layout}" if layout else library_name
     entries = {}
     descriptions = set()
     for m in messages:
-        library, platform, out_dir = build_outputs(model, m)
+        library, platform, out_dir = build_outputs(library_name, m)
         descriptions.add((out_dir / "modelDescription.xml").read_bytes())
         entries[f"binaries/{platform}/{model}{library.suffix}"] = library.read_bytes()
     if len(descriptions) != 1:
         sys.exit(f"the builds of {model} generated different modelDescriptions")
     description = descriptions.pop()
     entries["modelDescription.xml"] = description
-    entries["documentation/index.html"] = documentation(model, description).encode()
+    entries["documentation/index.html"] = documentation(model, library_name, description, layout).encode()
+    reference = {
+        "_in.csv": Path("docs/fmu") / f"{library_name}_in.csv",
+        "_ref.csv": Path("target/fmu") / f"{model}_ref.csv" if layout else Path("docs/fmu") / f"{model}_ref.csv",
+    }
     for suffix in REFERENCE:
-        entries[f"documentation/{model}{suffix}"] = (Path("docs/fmu") / f"{model}{suffix}").read_bytes()
+        if reference[suffix].exists() or not layout:
+            entries[f"documentation/{model}{suffix}"] = reference[suffix].read_bytes()
     write_archive(output, entries)
 
 
@@ -111,6 +138,13 @@ def write_archive(output, entries):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) < 4:
+    arguments = sys.argv[1:]
+    if arguments[:1] in (["-h"], ["--help"]):
+        print(__doc__.replace("usage: package_fmu.py", f"usage: {sys.argv[0]}"))
+        sys.exit(0)
+    chosen = None
+    if arguments[:1] == ["--layout"] and len(arguments) > 1:
+        chosen, arguments = arguments[1], arguments[2:]
+    if len(arguments) < 3:
         sys.exit(__doc__)
-    main(*sys.argv[1:])
+    main(*arguments, layout=chosen)

@@ -1,11 +1,14 @@
 //! Where each variable of the modelDescription lives in the model. The match is exhaustive:
-//! a variable added to the XML without a home here does not compile.
+//! a variable added to the XML without a home here does not compile. The feed's variables,
+//! which the build's layout sets, have homes generated with them (`build/layout_homes.rs`).
 
 use crate::preset_table;
 use crate::variables::{Var, DESCRIPTION};
 use fmi2_export::{Description, Home, Table};
 use screen_model::measure::running::Measured;
 use screen_model::{Inputs, LawForm, Method, Outputs, Params, Settings};
+
+include!(concat!(env!("OUT_DIR"), "/layout_homes.rs"));
 
 /// The values of the variables that are not outputs.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -75,7 +78,7 @@ impl Table for Values {
     fn home(var: Var) -> Home<Values, Source> {
         use Home::*;
         use Source::*;
-        match var {
+        with_layout_homes! { var,
             Var::M => Input { value: |v| &mut v.inputs.m, rate: |v| &mut v.inputs.m_rate },
             Var::Q_x => Input { value: |v| &mut v.inputs.q_x, rate: |v| &mut v.inputs.q_x_rate },
             Var::Q_y => Input { value: |v| &mut v.inputs.q_y, rate: |v| &mut v.inputs.q_y_rate },
@@ -92,36 +95,12 @@ impl Table for Values {
             Var::P => Computed(Output(|o| o.bearing_load)),
             Var::F_sieve => Computed(Output(|o| o.sieve_force)),
             Var::v_transport => Computed(Output(|o| o.transport_velocity)),
-            Var::x_layer1 => Computed(Output(|o| o.layer_x[0])),
-            Var::x_layer2 => Computed(Output(|o| o.layer_x[1])),
-            Var::x_layer3 => Computed(Output(|o| o.layer_x[2])),
-            Var::x_layer4 => Computed(Output(|o| o.layer_x[3])),
             Var::E_mech => Computed(Output(|o| o.energy)),
             Var::W_drive => Computed(Output(|o| o.drive_work)),
             Var::D_bearing => Computed(Output(|o| o.bearing_loss)),
             Var::D_rope => Computed(Output(|o| o.rope_loss)),
             Var::D_impact => Computed(Output(|o| o.impact_loss)),
             Var::D_friction => Computed(Output(|o| o.friction_loss)),
-            Var::y_11 => Computed(Output(|o| o.feed_y[0][0])),
-            Var::y_12 => Computed(Output(|o| o.feed_y[0][1])),
-            Var::y_13 => Computed(Output(|o| o.feed_y[0][2])),
-            Var::y_14 => Computed(Output(|o| o.feed_y[0][3])),
-            Var::y_21 => Computed(Output(|o| o.feed_y[1][0])),
-            Var::y_22 => Computed(Output(|o| o.feed_y[1][1])),
-            Var::y_23 => Computed(Output(|o| o.feed_y[1][2])),
-            Var::y_24 => Computed(Output(|o| o.feed_y[1][3])),
-            Var::y_31 => Computed(Output(|o| o.feed_y[2][0])),
-            Var::y_32 => Computed(Output(|o| o.feed_y[2][1])),
-            Var::y_33 => Computed(Output(|o| o.feed_y[2][2])),
-            Var::y_34 => Computed(Output(|o| o.feed_y[2][3])),
-            Var::y_41 => Computed(Output(|o| o.feed_y[3][0])),
-            Var::y_42 => Computed(Output(|o| o.feed_y[3][1])),
-            Var::y_43 => Computed(Output(|o| o.feed_y[3][2])),
-            Var::y_44 => Computed(Output(|o| o.feed_y[3][3])),
-            Var::y_sieve1 => Computed(Output(|o| o.sieve_y[0])),
-            Var::y_sieve2 => Computed(Output(|o| o.sieve_y[1])),
-            Var::y_sieve3 => Computed(Output(|o| o.sieve_y[2])),
-            Var::y_sieve4 => Computed(Output(|o| o.sieve_y[3])),
             Var::m_o => Real(|v| &mut v.params.m_o),
             Var::J_co => Real(|v| &mut v.params.j_co),
             Var::m_n => Real(|v| &mut v.params.m_n),
@@ -142,8 +121,6 @@ impl Table for Values {
             Var::k1 => Real(|v| &mut v.params.k1),
             Var::R => Real(|v| &mut v.params.r),
             Var::mu => Real(|v| &mut v.params.mu),
-            Var::d1 => Real(|v| &mut v.params.d1),
-            Var::d2 => Real(|v| &mut v.params.d2),
             Var::w => Real(|v| &mut v.params.w),
             Var::g => Real(|v| &mut v.params.g),
             Var::J_rotor => Real(|v| &mut v.params.j_rotor),

@@ -8,7 +8,7 @@ use crate::presets;
 use crate::variables::{Var, DESCRIPTION};
 use fmi2_export::{Changed, Description, Got, HomeError, Reader, Slave, Table, Writer};
 use screen_model::measure::running::Measured;
-use screen_model::{Outputs, Simulator, SNAPSHOT_LEN};
+use screen_model::{ModelError, Outputs, Simulator, SNAPSHOT_LEN};
 
 pub struct Screen {
     values: Values,
@@ -141,6 +141,7 @@ impl Slave for Screen {
     }
 
     fn exit_initialization_mode(&mut self) -> Result<(), ScreenError> {
+        self.values.params.validate_profile().map_err(|e| ScreenError::Model(ModelError::Param(e)))?;
         self.simulator().map(|_| ())
     }
 

@@ -19,8 +19,8 @@ pub fn mechanical(model: &Model, y: &State) -> f64 {
     for i in 0..LAYERS {
         kinetic += 0.5 * model.m_layer * y[xd_layer(i)].powi(2);
         for j in 0..COLUMNS {
-            kinetic += 0.5 * model.m_elem * y[yd_elem(i, j)].powi(2);
-            gravity += p.g * model.m_elem * height(y[x_layer(i)], y[y_elem(i, j)]);
+            kinetic += 0.5 * model.m_elem[j] * y[yd_elem(i, j)].powi(2);
+            gravity += p.g * model.m_elem[j] * height(y[x_layer(i)], y[y_elem(i, j)]);
         }
     }
     let rk = ropes::kinematics(model, [y[X], y[Y], y[ALPHA]], [0.0; 3]);

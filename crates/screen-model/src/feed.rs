@@ -1,5 +1,5 @@
-//! The feed's constraint forces (eq. 18–19): four elements stacked in each column normal to
-//! the riddle, four layers stacked along it.
+//! The feed's constraint forces (eq. 18–19): `L` elements stacked in each column normal to
+//! the riddle, `L` layers stacked along it.
 //!
 //! Bodies joined by held joints (stuck contacts, sticking interfaces) move as one block. Every
 //! block but the lowest is free: its joint to what is below is not held, so its forces are
@@ -21,7 +21,7 @@ pub struct Stack {
 
 impl Stack {
     pub fn of(body: f64) -> Stack {
-        let mass = [1.0, 2.0, 3.0, 4.0].map(|n| n * body);
+        let mass: [f64; LAYERS] = std::array::from_fn(|n| (n + 1) as f64 * body);
         Stack { mass, inv_mass: mass.map(|m| 1.0 / m) }
     }
 }

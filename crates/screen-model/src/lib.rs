@@ -41,7 +41,7 @@ pub mod system;
 pub use integrate::Stats;
 pub use model::Model;
 pub use outputs::Outputs;
-pub use params::{ParamError, Params};
+pub use params::{ParamError, Params, Shares};
 pub use settings::{LawForm, Method, Settings};
 pub use simulator::{ModelError, Simulator, StepError};
 pub use snapshot::{SnapshotError, SNAPSHOT_LEN};

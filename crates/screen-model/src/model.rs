@@ -2,6 +2,7 @@
 
 use crate::feed::Stack;
 use crate::params::{ParamError, Params};
+use crate::state::{COLUMNS, CONTACTS, LAYERS};
 
 /// A validated machine: parameters and the constants every right-hand side needs.
 #[derive(Clone, Debug)]
@@ -12,20 +13,20 @@ pub struct Model {
     pub cos_beta: f64,
     /// `s0 = m·g/(2k)`: the static elongation of each rope (eq. 6), m.
     pub s0: f64,
-    /// `m_ij`: mass of one feed element, kg.
-    pub m_elem: f64,
-    /// `M_i = Σ_j m_ij`: mass of one feed layer, kg.
+    /// `m_ij`: mass of one feed element of column j, kg.
+    pub m_elem: [f64; COLUMNS],
+    /// `M_i = Σ_j m_ij = m_f / L`: mass of one feed layer, kg.
     pub m_layer: f64,
-    /// The blocks of n = 1..4 elements of a column and of layers.
-    pub elements: Stack,
+    /// The blocks of n = 1..L elements of each column and of layers.
+    pub elements: [Stack; COLUMNS],
     pub layers: Stack,
     /// `kc` of each contact level: `k0` under layer 1, `k1` between layers, N/m.
-    pub kc: [f64; 4],
+    pub kc: [f64; LAYERS],
     /// `p_j`: lever of feed column j about `c_o`, m.
-    pub lever: [f64; 4],
+    pub lever: [f64; COLUMNS],
     /// Velocity hysteresis of the switching functions, m/s or rad/s.
     pub eps_v: f64,
-    /// Force hysteresis of the switching functions: 1e-7 of an element's weight, N.
+    /// Force hysteresis of the switching functions: 1e-7 of a mean element's weight, N.
     pub eps_f: f64,
     /// Force hysteresis of a held rope: 1e-9 of the suspended weight, N.
     pub eps_rope: f64,
@@ -36,20 +37,21 @@ pub struct Model {
 impl Model {
     pub fn new(p: Params) -> Result<Self, ParamError> {
         p.validate()?;
-        let m_elem = p.m_element();
+        let m_elem = std::array::from_fn(|j| p.m_element(j));
+        let m_layer = p.m_feed() / LAYERS as f64;
         Ok(Model {
             p,
             sin_beta: p.beta.sin(),
             cos_beta: p.beta.cos(),
             s0: p.m() * p.g / (2.0 * p.k),
             m_elem,
-            m_layer: 4.0 * m_elem,
-            elements: Stack::of(m_elem),
-            layers: Stack::of(4.0 * m_elem),
-            kc: [p.k0, p.k1, p.k1, p.k1],
+            m_layer,
+            elements: m_elem.map(Stack::of),
+            layers: Stack::of(m_layer),
+            kc: std::array::from_fn(|c| if c == 0 { p.k0 } else { p.k1 }),
             lever: p.p(),
             eps_v: 1e-10,
-            eps_f: 1e-7 * m_elem * p.g,
+            eps_f: 1e-7 * (p.m_feed() / CONTACTS as f64) * p.g,
             eps_rope: 1e-9 * p.m() * p.g,
             eps_moment: 1e-9 * p.m_n * p.g * p.e,
         })

@@ -49,7 +49,6 @@ pub struct Outputs {
 impl Outputs {
     pub fn new(model: &Model, y: &State, dy: &State, f: &Forces) -> Self {
         let p = interaction_force(model, y[PHI].sin_cos(), y[PHI + RATE], &f.qdd);
-        let layer_x = [y[x_layer(0)], y[x_layer(1)], y[x_layer(2)], y[x_layer(3)]];
         Outputs {
             x: y[X],
             y: y[Y],
@@ -65,7 +64,7 @@ impl Outputs {
             bearing_load: p[0].hypot(p[1]),
             sieve_force: f.sieve_normal,
             transport_velocity: (0..LAYERS).map(|i| y[xd_layer(i)]).sum::<f64>() / LAYERS as f64,
-            layer_x,
+            layer_x: std::array::from_fn(|i| y[x_layer(i)]),
             feed_y: std::array::from_fn(|i| std::array::from_fn(|j| y[y_elem(i, j)])),
             sieve_y: std::array::from_fn(|j| y[Y] + model.lever[j] * y[ALPHA]),
             energy: energy::mechanical(model, y),

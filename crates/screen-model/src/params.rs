@@ -3,6 +3,36 @@
 /// A parameter that cannot describe a machine: its name, value and why.
 pub use param_error::ParamError;
 
+use crate::state::{COLUMNS, LAYERS, PAPER_LAYOUT, SHARE_NAMES};
+
+/// The feed's share of each column, indexed by column (a type of its own: a struct field of a
+/// const-sized array type copied by `..base` in a closure stops rustc 1.95 with a broken MIR).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Shares(pub [f64; COLUMNS]);
+
+impl Shares {
+    /// The feed spread evenly over the columns.
+    pub fn even() -> Self {
+        Shares([1.0 / COLUMNS as f64; COLUMNS])
+    }
+}
+
+impl std::ops::Index<usize> for Shares {
+    type Output = f64;
+    fn index(&self, j: usize) -> &f64 {
+        &self.0[j]
+    }
+}
+
+impl std::ops::IndexMut<usize> for Shares {
+    fn index_mut(&mut self, j: usize) -> &mut f64 {
+        &mut self.0[j]
+    }
+}
+
+/// How far the feed shares may sum away from 1.
+pub const SHARE_SUM_TOLERANCE: f64 = 1e-9;
+
 /// Every parameter of the model, in SI units. Symbols are the paper's.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Params {
@@ -50,6 +80,13 @@ pub struct Params {
     pub d1: f64,
     /// `d2`: distance of the outer feed columns from `c_o` along the riddle, m.
     pub d2: f64,
+    /// `riddle_length`: length of the riddle the feed covers, in C equal segments with a column
+    /// at the centre of each (every layout but the paper's 4 × 4, whose columns `d1`, `d2`
+    /// place), m.
+    pub riddle_length: f64,
+    /// `feed_share_j`: the share of the feed that column j carries (column 1 at the discharge
+    /// end), 1; the shares sum to 1.
+    pub feed_share: Shares,
     /// `w`: depth of the sieve surface below `c_o`, m.
     pub w: f64,
     /// `d0`: offset of the feed columns' centre from `c_o` along the riddle, positive up the
@@ -91,6 +128,8 @@ impl Params {
             mu: 0.4,
             d1: 0.3,
             d2: 0.9,
+            riddle_length: 2.4,
+            feed_share: Shares::even(),
             w: 0.15,
             d0: 0.0,
             g: 9.81,
@@ -102,7 +141,8 @@ impl Params {
         Params { m_n: 20.0, ..Self::throw_3_2() }
     }
 
-    /// How many parameters there are.
+    /// How many scalar parameters there are (the layout's, `riddle_length` and the feed
+    /// shares, apart).
     pub const COUNT: usize = 25;
 
     /// Every parameter with its symbol, in the order of the paper's list (`d0` after `w`).
@@ -136,8 +176,8 @@ impl Params {
         ]
     }
 
-    /// The inverse of [`Params::named`].
-    pub fn from_values(v: [f64; Self::COUNT]) -> Self {
+    /// The inverse of [`Params::named`], with the layout's parameters apart.
+    pub fn from_values(v: [f64; Self::COUNT], riddle_length: f64, feed_share: Shares) -> Self {
         let [m_o, j_co, m_n, e, j_rotor, h_o, h, a, k, l1, l2, beta, psi, c, m_r, feed_ratio, k0, k1, r, mu, d1, d2, w, d0, g] =
             v;
         Params {
@@ -163,6 +203,8 @@ impl Params {
             mu,
             d1,
             d2,
+            riddle_length,
+            feed_share,
             w,
             d0,
             g,
@@ -203,8 +245,17 @@ impl Params {
                 return err(name, value, "must not be negative");
             }
         }
-        if self.d2 <= self.d1 {
+        if PAPER_LAYOUT && self.d2 <= self.d1 {
             return err("d2", self.d2, "must exceed d1");
+        }
+        let placed = self.riddle_length.is_finite() && self.riddle_length > 0.0;
+        if !PAPER_LAYOUT && !placed {
+            return err("riddle_length", self.riddle_length, "must be positive and finite");
+        }
+        for (name, &value) in SHARE_NAMES.iter().zip(&self.feed_share.0) {
+            if !value.is_finite() || value < 0.0 {
+                return err(name, value, "must be finite and not negative");
+            }
         }
         if !(0.0..=1.0).contains(&self.psi) {
             return err("psi", self.psi, "must lie in [0, 1]");
@@ -222,6 +273,18 @@ impl Params {
         Ok(())
     }
 
+    /// The feed shares sum to 1: the profile of the feed along the riddle (checked apart from
+    /// [`Params::validate`], when a run starts: while they are being set, one share's change
+    /// shows in the initial values before the others follow).
+    pub fn validate_profile(&self) -> Result<(), ParamError> {
+        let sum: f64 = self.feed_share.0.iter().sum();
+        if (sum - 1.0).abs() > SHARE_SUM_TOLERANCE {
+            let reason = "is the sum of the feed shares, which must be 1 within 1e-9";
+            return Err(ParamError { name: "feed_share", value: sum, reason });
+        }
+        Ok(())
+    }
+
     /// `m = m_o + m_n` (eq. 5): the suspended mass that sets the ropes' static tension.
     pub fn m(&self) -> f64 {
         self.m_o + self.m_n
@@ -233,15 +296,26 @@ impl Params {
         self.j_rotor + 0.3 * self.m_n * self.e * self.e
     }
 
-    /// `m_ij = m_f / 16`: mass of one feed element, kg.
-    pub fn m_element(&self) -> f64 {
-        self.feed_ratio * self.m_o / 16.0
+    /// `m_f = feed_ratio·m_o`: mass of the feed, kg.
+    pub fn m_feed(&self) -> f64 {
+        self.feed_ratio * self.m_o
     }
 
-    /// `p = (d0 − d2, d0 − d1, d0 + d1, d0 + d2)`: the lever of each feed column about `c_o`
-    /// (column 1 at the lower end; `d0` = 0 is the paper's layout, symmetric about `c_o`).
-    pub fn p(&self) -> [f64; 4] {
-        [self.d0 - self.d2, self.d0 - self.d1, self.d0 + self.d1, self.d0 + self.d2]
+    /// `m_ij = feed_share_j·m_f / L`: mass of one feed element of column j, kg.
+    pub fn m_element(&self, j: usize) -> f64 {
+        self.m_feed() * self.feed_share[j] / LAYERS as f64
+    }
+
+    /// `p_j`: the lever of each feed column about `c_o` (column 1 at the lower end; `d0` = 0 is
+    /// symmetric about `c_o`). The paper's 4 × 4: `(d0 − d2, d0 − d1, d0 + d1, d0 + d2)`; every
+    /// other layout: the centres of C equal segments of `riddle_length` about `d0`.
+    pub fn p(&self) -> [f64; COLUMNS] {
+        if PAPER_LAYOUT {
+            let paper = [self.d0 - self.d2, self.d0 - self.d1, self.d0 + self.d1, self.d0 + self.d2];
+            return std::array::from_fn(|j| paper[j]);
+        }
+        let segment = self.riddle_length / COLUMNS as f64;
+        std::array::from_fn(|j| self.d0 + (j as f64 + 0.5 - 0.5 * COLUMNS as f64) * segment)
     }
 }
 

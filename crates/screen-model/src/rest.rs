@@ -54,8 +54,8 @@ fn place(model: &Model, q: &Vector3<f64>) -> State {
     y[Y] = q[1];
     y[ALPHA] = q[2];
     y[PHI] = -std::f64::consts::FRAC_PI_2 - model.p.beta;
-    let weight = model.m_elem * model.p.g * model.cos_beta;
     for j in 0..COLUMNS {
+        let weight = model.m_elem[j] * model.p.g * model.cos_beta;
         let mut level = q[1] + model.lever[j] * q[2];
         for c in 0..LAYERS {
             level -= (LAYERS - c) as f64 * weight / model.contact_stiffness(c);

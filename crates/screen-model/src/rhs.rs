@@ -271,7 +271,7 @@ fn solve_columns(model: &Model, motion: &Motion, form: Form<'_>, columns: &mut [
                 None => held[c] = true,
             }
         }
-        columns[j].solve(&held, &free, &model.elements, g_normal);
+        columns[j].solve(&held, &free, &model.elements[j], g_normal);
     }
 }
 
@@ -300,7 +300,7 @@ fn layers(model: &Model, motion: &Motion, form: Form<'_>, columns: &[Column; COL
     (normal, Layers::solve(&held, &free, sieve_along, &model.layers, p.g * model.sin_beta))
 }
 
-/// The body's 4×4 system `a·qdd = b` (eq. 2a–2f) with the ropes' and the bearing's loads and the
+/// The body's 4 × 4 system `a·qdd = b` (eq. 2a–2f) with the ropes' and the bearing's loads and the
 /// feed's: the body feels `−F0_j` at the sieve point under column j and `−T0` along the sieve.
 #[inline(always)]
 fn body_system(

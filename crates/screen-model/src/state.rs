@@ -1,8 +1,8 @@
-//! The state vector: 48 physical numbers (docs/model.md, "Frames, coordinates and state") and five energy accounts.
+//! The state vector: the body's and the vibrator's 8 numbers, the feed's `2·C·L + 2·L`
+//! (docs/model.md, "Frames, coordinates and state") and five energy accounts; the layout
+//! (`C` columns, `L` layers) is this build's (`SCREEN_LAYOUT`, build.rs), 4 × 4 by default.
 
-/// Number of feed layers (counted from the sieve up) and of feed columns.
-pub const LAYERS: usize = 4;
-pub const COLUMNS: usize = 4;
+include!(concat!(env!("OUT_DIR"), "/layout.rs"));
 /// Number of normal contacts: one under each element of each column.
 pub const CONTACTS: usize = COLUMNS * LAYERS;
 
@@ -16,35 +16,42 @@ pub const ALPHA: usize = 2;
 pub const PHI: usize = 3;
 /// Offset of the rate of a coordinate: `X + RATE` is `xdot`.
 pub const RATE: usize = 4;
+/// The feed's blocks of the state, one after another: the elements' displacements and rates
+/// (layer by layer), then the layers' displacements and rates.
+const FEED_Y: usize = 8;
+const FEED_YD: usize = FEED_Y + CONTACTS;
+const LAYER_X: usize = FEED_YD + CONTACTS;
+const LAYER_XD: usize = LAYER_X + LAYERS;
+
 /// `y_ij`: normal displacement of feed element (i, j) from its resting place, m.
 pub const fn y_elem(i: usize, j: usize) -> usize {
-    8 + COLUMNS * i + j
+    FEED_Y + COLUMNS * i + j
 }
 /// `ydot_ij`, m/s.
 pub const fn yd_elem(i: usize, j: usize) -> usize {
-    24 + COLUMNS * i + j
+    FEED_YD + COLUMNS * i + j
 }
 /// `x_i`: displacement of layer i along the riddle, m.
 pub const fn x_layer(i: usize) -> usize {
-    40 + i
+    LAYER_X + i
 }
 /// `xdot_i`, m/s.
 pub const fn xd_layer(i: usize) -> usize {
-    44 + i
+    LAYER_XD + i
 }
 /// Number of physical states.
-pub const PHYSICAL: usize = 48;
+pub const PHYSICAL: usize = LAYER_XD + LAYERS;
 
 /// Energy accounts, integrated with the motion (J): the work of the drive moment and
 /// what the bearings, the rope hysteresis, the impacts and the friction dissipate.
-pub const W_DRIVE: usize = 48;
-pub const D_BEARING: usize = 49;
-pub const D_ROPE: usize = 50;
-pub const D_IMPACT: usize = 51;
-pub const D_FRICTION: usize = 52;
+pub const W_DRIVE: usize = PHYSICAL;
+pub const D_BEARING: usize = PHYSICAL + 1;
+pub const D_ROPE: usize = PHYSICAL + 2;
+pub const D_IMPACT: usize = PHYSICAL + 3;
+pub const D_FRICTION: usize = PHYSICAL + 4;
 
 /// Length of the integrated vector.
-pub const N: usize = 53;
+pub const N: usize = PHYSICAL + 5;
 
 /// The integrated vector.
 pub type State = [f64; N];

@@ -58,6 +58,8 @@ pub struct Steady {
     /// Steps per simulated second (accepted, and rejected).
     pub steps_per_second: f64,
     pub rejected_per_second: f64,
+    /// Wall time per simulated second over the window, s.
+    pub wall_per_second: f64,
 }
 
 /// Runs `duration` of the drive from rest; measures over the last 2 s (docs/model.md: 12 s, 2 s)
@@ -68,7 +70,9 @@ pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64) -
     let driven = |_: f64, omega: f64| drive(omega);
     sim.step_driven(duration - window, driven)?;
     let work_before = sim.stats();
+    let clock = std::time::Instant::now();
     sim.step_driven(window, driven)?;
+    let wall_per_second = clock.elapsed().as_secs_f64() / window;
     let work = sim.stats();
     let m = sim.measures();
     Ok(Steady {
@@ -83,6 +87,7 @@ pub fn steady(params: Params, settings: Settings, drive: Drive, duration: f64) -
         probes_per_second: (work.probes - work_before.probes) as f64 / window,
         steps_per_second: (work.steps - work_before.steps) as f64 / window,
         rejected_per_second: (work.rejected - work_before.rejected) as f64 / window,
+        wall_per_second,
     })
 }
 

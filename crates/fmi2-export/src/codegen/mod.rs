@@ -68,11 +68,25 @@ pub fn read(xml_path: &Path) -> Result<Checked, String> {
 /// returns what the checks read.
 pub fn generate(xml_path: &Path, out_dir: &Path) -> Result<Checked, String> {
     let (xml, checked) = read_checked(xml_path)?;
-    let (code, packaged) = package(&xml, &checked, &xml_path.display().to_string());
+    write(&xml, &checked, &xml_path.display().to_string(), out_dir)?;
+    Ok(checked)
+}
+
+/// Checks the modelDescription `xml` generated from `source`, writes `variables.rs` and
+/// `modelDescription.xml` into `out_dir`, and returns what the checks read; errors name
+/// `source`.
+pub fn generate_text(xml: &str, source: &str, out_dir: &Path) -> Result<Checked, String> {
+    let checked = check(xml).map_err(|e| format!("{source}: {e}"))?;
+    write(xml, &checked, source, out_dir)?;
+    Ok(checked)
+}
+
+fn write(xml: &str, checked: &Checked, source: &str, out_dir: &Path) -> Result<(), String> {
+    let (code, packaged) = package(xml, checked, source);
     for (name, text) in [("variables.rs", code), ("modelDescription.xml", packaged)] {
         std::fs::write(out_dir.join(name), text).map_err(|e| format!("{}: {e}", out_dir.join(name).display()))?;
     }
-    Ok(checked)
+    Ok(())
 }
 
 fn number(x: f64) -> String {

@@ -64,6 +64,15 @@ enum Command {
         #[command(flatten)]
         integrator: IntegratorArgs,
     },
+    /// The cost of this build's feed layout (SCREEN_LAYOUT): its sizes and the steady window's work
+    /// per simulated second, as a row of docs/performance.md's table (scripts/scaling runs each layout).
+    Scaling {
+        #[command(flatten)]
+        machine: MachineArgs,
+        /// Print the table's header before the row.
+        #[arg(long)]
+        header: bool,
+    },
     /// Error against a converged run and cost per integrator setting, light and heavy feed, as CSV.
     WorkPrecision {
         #[command(flatten)]
@@ -242,10 +251,33 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
             println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
             println!("wall {:.2} s", clock.elapsed().as_secs_f64());
         }
+        Command::Scaling { machine, header } => scaling(machine.params(), &drive, header)?,
         Command::WorkPrecision { unbalance, window } => {
             work_precision(paper::machine(unbalance.unbalance), &drive, window)?
         }
     }
+    Ok(())
+}
+
+/// One layout's row: states, switching functions, and the steady window's events, right-hand
+/// sides and wall time per simulated second (the best of three runs for the wall time).
+fn scaling(p: Params, drive: &dyn Fn(f64) -> f64, header: bool) -> Result<(), Box<dyn std::error::Error>> {
+    if header {
+        println!("| layout | C·L | states | switching functions | events/s | right-hand sides/s | wall ms/s |");
+        println!("|---|---|---|---|---|---|---|");
+    }
+    let runs = (0..3).map(|_| steady(p, Settings::default(), drive, 12.0)).collect::<Result<Vec<_>, _>>()?;
+    let wall = runs.iter().map(|s| s.wall_per_second).fold(f64::INFINITY, f64::min);
+    println!(
+        "| {} | {} | {} | {} | {:.0} | {:.0} | {:.2} |",
+        state::LAYOUT,
+        state::CONTACTS,
+        state::N,
+        screen_model::modes::NG,
+        runs[0].events_per_second,
+        runs[0].rhs_per_second,
+        1e3 * wall
+    );
     Ok(())
 }
 
