@@ -12,7 +12,9 @@ use std::sync::OnceLock;
 
 const CHECKSUM: usize = 16;
 const MAGIC: &[u8] = b"FMI2STAT";
-const FORMAT_VERSION: u32 = 3;
+const FORMAT_VERSION: u32 = 4;
+/// The modelIdentifier the envelope names after the GUID.
+const IDENTIFIER: &str = "SuspendedScreen";
 
 /// FNV-1a 128, the checksum of the FMU state format.
 pub fn fnv1a_128(bytes: &[u8]) -> u128 {
@@ -89,6 +91,8 @@ fn bytes_of(input: &mut Input) -> (Vec<u8>, bool, String) {
             b.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
             b.extend_from_slice(&(guid().len() as u32).to_le_bytes());
             b.extend_from_slice(guid().as_bytes());
+            b.extend_from_slice(&(IDENTIFIER.len() as u32).to_le_bytes());
+            b.extend_from_slice(IDENTIFIER.as_bytes());
             b.extend_from_slice(input.rest());
             reseal(&mut b);
             (b, false, forged)

@@ -10,31 +10,92 @@ use std::fmt;
 
 #[derive(Debug)]
 pub enum CallError<E> {
-    IllegalCall { state: State },
-    NullPointer { argument: &'static str },
-    Misaligned { argument: &'static str },
-    InvalidString { argument: &'static str },
-    UnknownValueReference { vr: u32 },
-    WrongKind { name: &'static str, kind: Kind, requested: Kind },
-    NotSettable { name: &'static str, state: State },
-    NotFinite { name: &'static str, value: f64 },
-    OutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
-    NotAnInput { name: &'static str },
-    DerivativeOrder { name: &'static str, order: i32 },
-    NotAnOutput { name: &'static str },
-    OutputDerivativeOrder { name: &'static str, order: i32, max: u32 },
-    StepSize { h: f64 },
-    StepSizeChanged { h: f64, previous: f64 },
-    CommunicationPoint { given: f64, current: f64 },
-    PastStopTime { end: f64, stop: f64 },
-    Experiment { start: f64, stop: f64 },
+    IllegalCall {
+        state: State,
+    },
+    NullPointer {
+        argument: &'static str,
+    },
+    Misaligned {
+        argument: &'static str,
+    },
+    InvalidString {
+        argument: &'static str,
+    },
+    UnknownValueReference {
+        vr: u32,
+    },
+    WrongKind {
+        name: &'static str,
+        kind: Kind,
+        requested: Kind,
+    },
+    NotSettable {
+        name: &'static str,
+        state: State,
+    },
+    NotFinite {
+        name: &'static str,
+        value: f64,
+    },
+    OutOfRange {
+        name: &'static str,
+        value: f64,
+        min: f64,
+        max: f64,
+    },
+    NotAnInput {
+        name: &'static str,
+    },
+    DerivativeOrder {
+        name: &'static str,
+        order: i32,
+    },
+    NotAnOutput {
+        name: &'static str,
+    },
+    OutputDerivativeOrder {
+        name: &'static str,
+        order: i32,
+        max: u32,
+    },
+    StepSize {
+        h: f64,
+    },
+    StepSizeChanged {
+        h: f64,
+        previous: f64,
+    },
+    CommunicationPoint {
+        given: f64,
+        current: f64,
+    },
+    PastStopTime {
+        end: f64,
+        stop: f64,
+    },
+    Experiment {
+        start: f64,
+        stop: f64,
+    },
     UnknownCategory(UnknownCategory),
-    NotDeclared { capability: &'static str },
+    NotDeclared {
+        capability: &'static str,
+    },
     UnknownFmuState,
-    BufferSize { given: usize, needed: usize },
+    BufferSize {
+        given: usize,
+        needed: usize,
+    },
     FmuStateBytes(ReadError),
-    WrongModel,
-    FmuStateVersion { found: u32 },
+    /// A state of another GUID, of the model the bytes name, and this model's identifier.
+    WrongModel {
+        found: String,
+        ours: String,
+    },
+    FmuStateVersion {
+        found: u32,
+    },
     Model(E),
     Refused(E),
 }
@@ -57,7 +118,7 @@ impl<E> From<EnvelopeError> for CallError<E> {
     fn from(e: EnvelopeError) -> Self {
         match e {
             EnvelopeError::Bytes(e) => CallError::FmuStateBytes(e),
-            EnvelopeError::WrongModel => CallError::WrongModel,
+            EnvelopeError::WrongModel { found, ours } => CallError::WrongModel { found, ours },
             EnvelopeError::Version(found) => CallError::FmuStateVersion { found },
         }
     }
@@ -105,7 +166,12 @@ impl<E: fmt::Display> fmt::Display for CallError<E> {
                 write!(f, "buffer of {given} bytes given, the serialized FMU state has {needed}")
             }
             CallError::FmuStateBytes(e) => write!(f, "serialized FMU state rejected: {e}"),
-            CallError::WrongModel => f.write_str("serialized FMU state belongs to another model or version of it"),
+            CallError::WrongModel { found, ours } if found == ours => {
+                write!(f, "serialized FMU state belongs to another version of {ours} (another GUID)")
+            }
+            CallError::WrongModel { found, ours } => {
+                write!(f, "serialized FMU state belongs to {found}, not to this {ours} (another model or feed layout)")
+            }
             CallError::FmuStateVersion { found } => write!(
                 f,
                 "serialized FMU state has format version {found}; this build reads format version {}",

@@ -1,8 +1,8 @@
 //! FMU states: the byte format (the same for `fmi2GetFMUstate` and for serialization, so a
 //! serialized state is a copy of the bytes) and the states an instance has handed out.
 //!
-//! Format, little-endian: magic `FMI2STAT`, format version (u32), the model's GUID (u32 length
-//! and bytes), the instance state (u8), the clock, the model's bytes (u32 length and bytes),
+//! Format, little-endian: magic `FMI2STAT`, format version (u32), the model's GUID and its
+//! modelIdentifier (each a u32 length and bytes), the instance state (u8), the clock, the model's bytes (u32 length and bytes),
 //! then the FNV-1a 128 checksum of everything before it.
 
 use crate::bytes::{ReadError, Reader, Writer};
@@ -14,8 +14,9 @@ use crate::state::State;
 const MAGIC: &[u8; 8] = b"FMI2STAT";
 /// 2: the model's bytes carry the screen simulator's snapshot without a magic, version or
 /// checksum of its own. 3: the parameters, settings and inputs once, the snapshot only what a
-/// run changes (FMU version 0.4.0).
-pub const FORMAT_VERSION: u32 = 3;
+/// run changes (FMU version 0.4.0). 4: the modelIdentifier after the GUID, so that a state of
+/// another model (another feed layout of the screen) is refused naming it (0.5.0).
+pub const FORMAT_VERSION: u32 = 4;
 const CHECKSUM_LEN: usize = 16;
 
 /// What a serialized FMU state holds besides the model's own bytes.
@@ -29,7 +30,11 @@ pub struct Envelope<'a> {
 #[derive(Debug, PartialEq, Eq)]
 pub enum EnvelopeError {
     Bytes(ReadError),
-    WrongModel,
+    /// A state of another GUID: its model's identifier as the bytes name it, and this model's.
+    WrongModel {
+        found: String,
+        ours: String,
+    },
     /// A state of another format version than [`FORMAT_VERSION`], the one this build reads.
     Version(u32),
 }
@@ -41,12 +46,13 @@ impl From<ReadError> for EnvelopeError {
 }
 
 /// Replaces `out` with the FMU state; `write_model` appends the model's bytes.
-pub fn write(out: &mut Vec<u8>, guid: &str, state: State, clock: &Clock, write_model: impl FnOnce(&mut Vec<u8>)) {
+pub fn write(out: &mut Vec<u8>, model: Model, state: State, clock: &Clock, write_model: impl FnOnce(&mut Vec<u8>)) {
     out.clear();
     out.extend_from_slice(MAGIC);
     let mut w = Writer(out);
     w.u32(FORMAT_VERSION);
-    w.bytes(guid.as_bytes());
+    w.bytes(model.guid.as_bytes());
+    w.bytes(model.identifier.as_bytes());
     w.u8(state as u8);
     clock.write(&mut w);
     // The model's length is patched in once its bytes are written.
@@ -59,8 +65,15 @@ pub fn write(out: &mut Vec<u8>, guid: &str, state: State, clock: &Clock, write_m
     out.extend_from_slice(&checksum.to_le_bytes());
 }
 
-/// Checks every part of `bytes` for the model with `guid`.
-pub fn read<'a>(bytes: &'a [u8], guid: &str) -> Result<Envelope<'a>, EnvelopeError> {
+/// The model whose states these are.
+#[derive(Clone, Copy)]
+pub struct Model<'a> {
+    pub guid: &'a str,
+    pub identifier: &'a str,
+}
+
+/// Checks every part of `bytes` for `model`.
+pub fn read<'a>(bytes: &'a [u8], model: Model) -> Result<Envelope<'a>, EnvelopeError> {
     let body_len = bytes.len().checked_sub(CHECKSUM_LEN).ok_or(ReadError::Truncated {
         offset: 0,
         needed: CHECKSUM_LEN,
@@ -78,8 +91,10 @@ pub fn read<'a>(bytes: &'a [u8], guid: &str) -> Result<Envelope<'a>, EnvelopeErr
     if version != FORMAT_VERSION {
         return Err(EnvelopeError::Version(version));
     }
-    if r.bytes()? != guid.as_bytes() {
-        return Err(EnvelopeError::WrongModel);
+    let guid = r.bytes()?;
+    let identifier = String::from_utf8_lossy(r.bytes()?).into_owned();
+    if guid != model.guid.as_bytes() {
+        return Err(EnvelopeError::WrongModel { found: identifier, ours: model.identifier.to_string() });
     }
     let state = *State::ALL
         .get(usize::from(r.u8()?))
@@ -134,17 +149,19 @@ impl FmuStates {
 mod tests {
     use super::*;
 
+    const MODEL: Model = Model { guid: "{guid}", identifier: "Model" };
+
     fn sample() -> Vec<u8> {
         let mut out = vec![9; 3];
         let clock = Clock::new(0.0, Some(1.0)).after(0.5);
-        write(&mut out, "{guid}", State::StepComplete, &clock, |m| m.extend_from_slice(b"model"));
+        write(&mut out, MODEL, State::StepComplete, &clock, |m| m.extend_from_slice(b"model"));
         out
     }
 
     #[test]
     fn reads_back_what_was_written() {
         let bytes = sample();
-        let e = read(&bytes, "{guid}").unwrap();
+        let e = read(&bytes, MODEL).unwrap();
         assert_eq!(e.state, State::StepComplete);
         assert_eq!(e.clock.now(), 0.5);
         assert_eq!(e.model, b"model");
@@ -154,18 +171,22 @@ mod tests {
     fn rejects_every_truncation_and_every_flipped_bit() {
         let bytes = sample();
         for n in 0..bytes.len() {
-            assert!(read(&bytes[..n], "{guid}").is_err(), "truncated to {n}");
+            assert!(read(&bytes[..n], MODEL).is_err(), "truncated to {n}");
         }
         for bit in 0..bytes.len() * 8 {
             let mut spoiled = bytes.clone();
             spoiled[bit / 8] ^= 1 << (bit % 8);
-            assert!(read(&spoiled, "{guid}").is_err(), "bit {bit} flipped");
+            assert!(read(&spoiled, MODEL).is_err(), "bit {bit} flipped");
         }
     }
 
     #[test]
     fn rejects_another_model() {
-        assert_eq!(read(&sample(), "{other}").err(), Some(EnvelopeError::WrongModel));
+        let other = Model { guid: "{other}", identifier: "Other" };
+        assert_eq!(
+            read(&sample(), other).err(),
+            Some(EnvelopeError::WrongModel { found: "Model".into(), ours: "Other".into() })
+        );
     }
 
     #[test]

@@ -344,6 +344,10 @@ impl<M: Slave> Instance<M> {
         Self::require(!serialize || c.can_serialize_fmu_state, "canSerializeFMUstate=\"false\"")
     }
 
+    /// The model an FMU state's envelope names.
+    const ENVELOPE: fmu_state::Model<'static> =
+        fmu_state::Model { guid: M::DESCRIPTION.guid, identifier: M::DESCRIPTION.model_identifier };
+
     /// Records the FMU state into `handle` if it is one of ours, else into a new one.
     pub fn get_fmu_state(&mut self, handle: Fmi2FmuState) -> Result<Fmi2FmuState, Error<M>> {
         Self::fmu_states_declared(false)?;
@@ -352,14 +356,14 @@ impl<M: Slave> Instance<M> {
             Some(bytes) => (handle, bytes),
             None => fmu_states.create(),
         };
-        fmu_state::write(bytes, M::DESCRIPTION.guid, *state, clock, |out| model.write_state(out));
+        fmu_state::write(bytes, Self::ENVELOPE, *state, clock, |out| model.write_state(out));
         Ok(handle)
     }
 
     pub fn set_fmu_state(&mut self, handle: Fmi2FmuState) -> CallResult<M> {
         Self::fmu_states_declared(false)?;
         let bytes = self.fmu_states.get(handle).ok_or(CallError::UnknownFmuState)?;
-        let envelope = fmu_state::read(bytes, M::DESCRIPTION.guid)?;
+        let envelope = fmu_state::read(bytes, Self::ENVELOPE)?;
         self.model.read_state(envelope.model).map_err(CallError::Model)?;
         let (state, clock) = (envelope.state, envelope.clock);
         (self.state, self.clock) = (state, clock);
@@ -399,7 +403,7 @@ impl<M: Slave> Instance<M> {
     /// Checks serialized bytes and stores them into `handle` if it is ours, else into a new state.
     pub fn deserialize_fmu_state(&mut self, bytes: &[u8], handle: Fmi2FmuState) -> Result<Fmi2FmuState, Error<M>> {
         Self::fmu_states_declared(true)?;
-        fmu_state::read(bytes, M::DESCRIPTION.guid)?;
+        fmu_state::read(bytes, Self::ENVELOPE)?;
         let (handle, stored) = match self.fmu_states.get_mut(handle) {
             Some(stored) => (handle, stored),
             None => self.fmu_states.create(),
