@@ -8,7 +8,8 @@
 `master` couples an FMU pair (`Slave`, `Cosimulation`, `run`); `case` says what is run (the
 machine, the drive, the supply program, the communication steps) and `summary` what it gave;
 `pair` runs a case through the packaged FMUs; `scenarios` are the main job's named cases and
-`main_job` its command; `studies` and `reproduction` are the project's studies and its
+`main_job` its command (`screen-fmu main`, one of the commands of `command_line`); `paths` finds
+the FMUs; `studies` and `reproduction` are the project's studies and its
 reproduction of the paper.
 """
 

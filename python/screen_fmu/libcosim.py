@@ -8,38 +8,45 @@ reads each output after its slave's step and passes it on at the next step, so a
 feedthrough (the Kloss law's M(omega)) sees the speed of the previous communication point,
 one step later than in `master`; the dq model has no feedthrough and the two agree.
 
-    python scripts/libcosim_run.py [--step-ns 1000000] [--stop 12] [--motor kloss|dq]
+    screen-fmu libcosim [--step-ns 1000000] [--stop 12] [--motor kloss|dq] [--feed F]
+
+It needs libcosimpy, the extra `libcosim` of the package (pip install 'screen-fmu[libcosim]').
 """
 
-import argparse
+import importlib
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from libcosimpy.CosimEnums import CosimVariableType
-from libcosimpy.CosimExecution import CosimExecution
-from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
-from libcosimpy.CosimObserver import CosimObserver
-
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS
-from screen_fmu.paths import ROOT, SCREEN_FMU
+from screen_fmu.command_line import parser, simulated_time
+from screen_fmu.errors import ScreenFmuError
+from screen_fmu.paths import OSP_STRUCTURE, fmu_path
 from screen_fmu.slave import start_values
 from screen_fmu.summary import Summary
 
-STRUCTURE = ROOT / "scripts" / "osp" / "OspSystemStructure.xml"
 NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
 
 
+def libcosimpy(name):
+    """The module libcosimpy.`name`; a ScreenFmuError naming the extra when it is not installed."""
+    try:
+        return importlib.import_module(f"libcosimpy.{name}")
+    except ImportError as e:
+        raise ScreenFmuError(f"libcosim needs libcosimpy: pip install 'screen-fmu[libcosim]' ({e})") from e
+
+
 def structure_with_step(step_ns, folder):
-    """The system structure with its step set to `step_ns` and its sources made absolute."""
-    tree = ET.parse(STRUCTURE)
+    """The system structure with its step set to `step_ns` and its sources the FMUs found
+    (`paths.fmu_path` of each source's file name)."""
+    tree = ET.parse(OSP_STRUCTURE)
     ET.register_namespace("", NS.strip("{}"))
     root = tree.getroot()
     # Seconds with nine decimals: libcosim turns them back into exactly step_ns nanoseconds.
     root.find(f"{NS}BaseStepSize").text = f"{step_ns / 1e9:.9f}"
     for sim in root.iter(f"{NS}Simulator"):
-        sim.set("source", str((STRUCTURE.parent / sim.get("source")).resolve()))
+        sim.set("source", str(fmu_path(Path(sim.get("source")).stem).resolve()))
     path = Path(folder) / "OspSystemStructure.xml"
     tree.write(path, xml_declaration=True, encoding="utf-8")
     return path
@@ -49,12 +56,14 @@ class Execution:
     """A libcosim execution of the structure, with start values set by variable name."""
 
     def __init__(self, step_ns, screen_start=None, motor_start=None):
+        logging = libcosimpy("CosimLogging")
         # The engine traces every FMI call by default; only its errors are of interest here.
-        log_output_level(CosimLogLevel.ERROR)
+        logging.log_output_level(logging.CosimLogLevel.ERROR)
         self.step_ns = int(step_ns)
         with tempfile.TemporaryDirectory() as folder:
-            self.execution = CosimExecution.from_osp_config_file(str(structure_with_step(self.step_ns, folder)))
-        self.observer = CosimObserver.create_last_value()
+            structure = str(structure_with_step(self.step_ns, folder))
+            self.execution = libcosimpy("CosimExecution").CosimExecution.from_osp_config_file(structure)
+        self.observer = libcosimpy("CosimObserver").CosimObserver.create_last_value()
         self.execution.add_observer(self.observer)
         self.index = {name: self.execution.slave_index_from_instance_name(name) for name in ("screen", "motor")}
         self.vr = {
@@ -68,6 +77,7 @@ class Execution:
     def set_initial(self, slave, name, value):
         ref, kind = self.vr[slave][name]
         i = self.index[slave]
+        CosimVariableType = libcosimpy("CosimEnums").CosimVariableType  # noqa: N806
         if kind == CosimVariableType.REAL.value:
             ok = self.execution.real_initial_value(i, ref, float(value))
         elif kind == CosimVariableType.INTEGER.value:
@@ -108,18 +118,16 @@ def run(step_ns, stop_time, screen_start=None, motor_start=None, stop_when_rever
     return record
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None, prog=None):
+    p = parser(prog, __doc__)
     p.add_argument("--step-ns", type=int, default=1_000_000, help="communication step, integer ns")
     p.add_argument("--stop", type=float, default=12.0, help="stop time, s")
     p.add_argument("--motor", choices=["kloss", "dq"], default="dq")
     p.add_argument("--feed", type=float, help="feed mass / m_o (default: the screen FMU's)")
-    a = p.parse_args()
+    a = p.parse_args(argv)
     screen = {} if a.feed is None else {"feed_ratio": a.feed}
-    record = run(a.step_ns, a.stop, screen, {"drive_model": DRIVE_MODELS[a.motor], "t_off": 2 * a.stop})
-    s = Summary.of(record, a.stop, {**start_values(SCREEN_FMU), **screen}).steady
+    motor = {"drive_model": DRIVE_MODELS[a.motor], "t_off": 2 * a.stop}
+    with simulated_time() as progress:
+        record = run(a.step_ns, a.stop, screen, motor, progress=progress)
+    s = Summary.of(record, a.stop, {**start_values(fmu_path("SuspendedScreen")), **screen}).steady
     print(f"steady: A_x = {s.A_x:.5f} m  A_y = {s.A_y:.5f} m  omega = {s.omega:.3f} rad/s  k_p = {s.k_p:.3f}")
-
-
-if __name__ == "__main__":
-    main()

@@ -2,8 +2,10 @@
 fmpy master of `master`) through start-up, steady state, switch-off and coasting to
 standstill, with a CSV, a plot with the phases marked and the run-up drawn, and a summary.
 
-    python scripts/main.py [--scenario NAME|FILE] [--motor kloss|dq|double-cage] [--feed F] [--unbalance M]
-                           [--t-off T] [--stop 120] [--step S] [--hold] [--out out]
+    screen-fmu main [--scenario NAME|FILE] [--motor kloss|dq|double-cage] [--feed F] [--unbalance M]
+                    [--t-off T] [--stop 120] [--step S] [--hold] [--out DIR]
+
+It writes DIR/main.csv and DIR/main.png (DIR: ./out unless given).
 
 The summary is what the FMUs measure themselves, independently of the communication step
 (amplitudes per revolution, speed and transport over the last 2 s before t_off, maxima since
@@ -21,21 +23,21 @@ options. For soft-start and braked-stop the summary also runs direct-on-line wit
 and compares the resonance maxima.
 """
 
-import argparse
 import csv
 import sys
 from dataclasses import replace
-from pathlib import Path
 
 from screen_fmu import main_plot
 from screen_fmu.case import DEFAULT, DRIVE_MODELS, Drive, Steps, Supply
+from screen_fmu.command_line import out_option, parser, simulated_time
+from screen_fmu.errors import ScreenFmuError
 from screen_fmu.pair import open_pair, run_up_end
-from screen_fmu.paths import ROOT
+from screen_fmu.paths import fmu_path
 from screen_fmu.scenarios import scenario
 
 
-def parse(argv):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def parse(argv, prog=None):
+    p = parser(prog, __doc__)
     p.add_argument("--scenario", default="default", help="a name (see above) or a JSON file")
     p.add_argument(
         "--motor",
@@ -56,7 +58,7 @@ def parse(argv):
         f"for {steps.fine_for:g} s from the start and after each switching of the supply, and through the run-up)",
     )
     p.add_argument("--hold", action="store_true", help="hold the inputs over a step (no output derivatives)")
-    p.add_argument("--out", type=Path, default=ROOT / "out", help="folder for the CSV and the PNG")
+    out_option(p, "main.csv and main.png")
     return p.parse_args(argv)
 
 
@@ -71,18 +73,7 @@ def case_of(args):
     try:
         return scenario(args.scenario, options)
     except ValueError as e:
-        sys.exit(str(e))
-
-
-def progress_bar(stop):
-    last = [0.0]
-
-    def show(t):
-        if t - last[0] >= 1.0 or t >= stop:
-            last[0] = t
-            print(f"\r  simulated {t:6.1f} s", end="", file=sys.stderr, flush=True)
-
-    return show
+        raise ScreenFmuError(str(e)) from e
 
 
 def write_csv(record, path):
@@ -112,15 +103,15 @@ def describe(pair, name):
     )
 
 
-def main(argv=None):
-    args = parse(argv)
-    args.out.mkdir(parents=True, exist_ok=True)
+def main(argv=None, prog=None):
+    args = parse(argv, prog)
     case = case_of(args)
-    with open_pair(case) as pair:
-        record = pair.run(progress_bar(case.stop))
+    fmus = fmu_path("SuspendedScreen"), fmu_path("InductionMotor")
+    args.out.mkdir(parents=True, exist_ok=True)
+    with open_pair(case, *fmus) as pair, simulated_time() as progress:
+        record = pair.run(progress)
         s, wall, title, motor = pair.summary(record), pair.wall, describe(pair, args.scenario), pair.motor_parameters
         stepping = pair.stepping
-    print(file=sys.stderr)
     csv_path, png_path = args.out / "main.csv", args.out / "main.png"
     write_csv(record, csv_path)
     end = run_up_end(record, motor)  # a run-up beyond the fine window ran at the fine step (pair.RUN_UP)
@@ -145,6 +136,6 @@ def main(argv=None):
     if changed:
         plain = replace(case, supply=replace(case.supply, **dict.fromkeys(changed)))
         print("reference run without " + " and ".join(changed) + " ...", file=sys.stderr)
-        with open_pair(plain) as pair:
+        with open_pair(plain, *fmus) as pair:
             reference = pair.summary(pair.run())
         compare(s, reference, changed)

@@ -1,6 +1,4 @@
-"""Figures of the package: matplotlib on its file backend, and a figure saved under docs/figures/."""
-
-from screen_fmu.paths import FIGURES
+"""Figures of the package: matplotlib on its file backend, and a figure saved to a file."""
 
 
 def pyplot():
@@ -14,8 +12,7 @@ def pyplot():
 
 
 def save(fig, path, dpi=110):
-    """Lays `fig` out, writes it to `path` (a name under docs/figures/, or a path) and closes it."""
-    path = FIGURES / path if isinstance(path, str) else path
+    """Lays `fig` out, writes it to `path` and closes it."""
     fig.tight_layout()
     fig.savefig(path, dpi=dpi)
     pyplot().close(fig)

@@ -20,7 +20,6 @@ import pytest
 from kloss import kloss
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS, Steps
-from screen_fmu.paths import ROOT
 from screen_fmu.slave import Slave
 from screen_fmu.studies import communication_step
 
@@ -95,7 +94,7 @@ def test_the_cosimulations_agree_with_the_monolithic_run(runs, run):
 
 
 def run_main(tmp_path, *args):
-    command = [sys.executable, str(ROOT / "scripts" / "main.py"), "--out", str(tmp_path), *args]
+    command = [sys.executable, "-m", "screen_fmu", "main", "--out", str(tmp_path), *args]
     out = subprocess.run(command, capture_output=True, text=True, check=True).stdout
     with open(tmp_path / "main.csv") as f:
         rows = list(csv.reader(f))

@@ -27,7 +27,7 @@ def test_reduced_reproduction(fmu_path, tmp_path):
     )
     text = (tmp_path / "paper-reproduction.md").read_text()
     assert text.startswith("# The paper reproduced through the FMU")
-    assert "scripts/reproduce.py --reduced" in text
+    assert "screen-fmu reproduce --reduced" in text
 
     # steady amplitudes within 7 % of the paper (two significant digits)
     assert set(found.steady) == {(11.0, 0.001), (11.0, 0.4)}

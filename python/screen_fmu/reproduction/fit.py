@@ -5,7 +5,7 @@ scatter over an ensemble of perturbed starts, the paper's two digits (half a uni
 second), or half the target's tolerance (25 % for the maxima and coasting times, 7 % for the
 steady amplitudes), the largest; under a soft-L1 loss, so that a residual no parameter closes
 does not outweigh the others. The result is the preset `paper_fit` of data/presets.csv
-(`preset`); scripts/fit_preset.py is its command."""
+(`preset`); `screen-fmu fit-preset` is its command."""
 
 import csv
 import math

@@ -1,4 +1,4 @@
-"""The preset paper_fit (data/presets.csv, written by scripts/fit_preset.py): its tables of
+"""The preset paper_fit (data/presets.csv, written by `screen-fmu fit-preset`): its tables of
 Tables 1–2 and the steady amplitudes against the paper beside the defaults', and how many
 maxima each brings within 25 % of the paper. The cases are the transients of the section "What
 sets the start-up maxima" over every case of Tables 1–2, with and without the preset."""
@@ -80,8 +80,8 @@ def section(ctx):
     ctx.found.preset = {label: count_within(model) for label, model in models.items()}
     L = ["## The preset paper_fit", ""]
     L.append(
-        "A least-squares fit (`.venv/bin/python scripts/fit_preset.py`, which rewrites data/presets.csv; this "
-        "report only runs the preset's cases) of "
+        "A least-squares fit (`screen-fmu fit-preset --presets data/presets.csv`, which rewrites data/presets.csv; "
+        "this report only runs the preset's cases) of "
         + ", ".join(f"`{n}`" for part in mod.values() for n in part)
         + " to the 60 maxima of Tables 1–2, the coasting times and the steady amplitudes, each residual "
         "`ln(model/paper)` over the largest of its scatter (the ensemble members "

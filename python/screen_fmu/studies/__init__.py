@@ -1,4 +1,4 @@
-"""The project's studies, each a module with its command's `main` (scripts/ has their entry
-points): the communication step against the monolithic run (`communication_step`), the start-up
+"""The project's studies, each a module with its command's `main` (`screen-fmu COMMAND`,
+`screen_fmu.command_line`): the communication step against the monolithic run (`communication_step`), the start-up
 with the three drive models (`start_up`), the drives' static curves (`drive_curves`), the FMU's
 speed through fmpy (`fmu_speed`) and the integrators' work and precision (`work_precision`)."""

@@ -7,16 +7,17 @@ measures, sampled every 0.25 ms from its dense output; the monolithic run's are 
 Prints a Markdown table of the steady speed and amplitudes, the start-up and coasting maxima,
 the coasting time, the largest deviation and the real-time factor of the fmpy loop.
 
-    python scripts/cosim_study.py [--motor dq|kloss] [--feed F] [--steps-ms 1 2 5 10] [--no-libcosim]
-    python scripts/cosim_study.py --sampling [--motor dq|kloss]
+    screen-fmu communication-step [--motor dq|kloss] [--feed F] [--steps-ms 1 2 5 10] [--no-libcosim]
+    screen-fmu communication-step --sampling [--motor dq|kloss]
 
 The case is the default case (`case.DEFAULT`) with the motor and the feed given.
 --sampling measures instead the monolithic run itself from records sampled every 0.25 to 2 ms
 (`screen_fmu.measure`, as a master's record of its communication points is measured) and shows
-the per-revolution amplitudes of y in the window, which fall in two groups.
+the per-revolution amplitudes of y in the window, which fall in two groups. The monolithic run
+is examples/monolithic.rs of crates/screen-studies, run by cargo: the study needs a checkout with
+the Rust toolchain (and libcosimpy, the libcosim extra, unless --no-libcosim).
 """
 
-import argparse
 import csv
 import io
 import json
@@ -28,8 +29,9 @@ import numpy as np
 
 from screen_fmu import libcosim, master, measure
 from screen_fmu.case import DEFAULT, Drive, Steps, Supply
+from screen_fmu.command_line import checkout_with_cargo, parser
 from screen_fmu.pair import open_pair
-from screen_fmu.paths import MOTOR_FMU, ROOT
+from screen_fmu.paths import fmu_path
 from screen_fmu.slave import start_values
 from screen_fmu.summary import Summary
 
@@ -63,7 +65,8 @@ def monolithic_output(motor, *options):
         motor,
         *options,
     ]
-    return subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    root = checkout_with_cargo("screen-fmu communication-step")
+    return subprocess.run(command, cwd=root, check=True, capture_output=True, text=True).stdout
 
 
 def monolithic(case):
@@ -97,12 +100,12 @@ def case(motor, feed=None, t_off=None, stop=None):
     given), its switch-off resolved from the motor FMU's start values."""
     c = replace(DEFAULT, drive=Drive(motor), supply=Supply(t_off=t_off), stop=stop or DEFAULT.stop)
     c = c.with_screen({"feed_ratio": feed} if feed is not None else {})
-    return c.resolved(start_values(MOTOR_FMU))
+    return c.resolved(start_values(fmu_path("InductionMotor")))
 
 
 def fmpy(c, steps):
     """The summary figures of the fmpy master's run of case `c` with `steps`, and its real-time factor."""
-    with open_pair(replace(c, steps=steps)) as pair:
+    with open_pair(replace(c, steps=steps), fmu_path("SuspendedScreen"), fmu_path("InductionMotor")) as pair:
         record = pair.run()
         return pair.summary(record).flat(), record.column("t")[-1] / pair.wall
 
@@ -128,14 +131,15 @@ def row(name, m, reference=None, rtf=None):
     return f"| {name} | " + " | ".join(cells) + " |"
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None, prog=None):
+    p = parser(prog, __doc__)
     p.add_argument("--motor", choices=["dq", "kloss"], default="dq")
     p.add_argument("--feed", type=float, help="feed mass / m_o (default: the screen FMU's)")
     p.add_argument("--steps-ms", type=float, nargs="+", default=[1.0, 2.0, 5.0, 10.0])
     p.add_argument("--no-libcosim", action="store_true")
     p.add_argument("--sampling", action="store_true", help="the monolithic run measured from sampled records")
-    a = p.parse_args()
+    a = p.parse_args(argv)
+    checkout_with_cargo(prog)
     c = case(a.motor, a.feed)
     screen = c.screen_parameters()
     if a.sampling:

@@ -1,7 +1,11 @@
 """Work-precision study: body error against a converged reference, and cost, for the event
 integrator at several tolerances and RK4 at several steps, light and heavy feed.
 
-    python scripts/work_precision.py      (runs the native runner, writes docs/figures/work-precision.png)
+    screen-fmu work-precision [--out DIR]
+
+It runs the native runner screen-run of crates/screen-studies with cargo, so it needs a checkout
+with the Rust toolchain; prints its table and writes DIR/work-precision.png (DIR: ./out unless
+given; `--out docs/figures` in a checkout replaces the figure of docs/performance.md).
 """
 
 import csv
@@ -9,12 +13,16 @@ import io
 import subprocess
 
 from screen_fmu import plotting
-from screen_fmu.paths import ROOT
+from screen_fmu.command_line import checkout_with_cargo, out_option, parser
 
 
-def main():
+def main(argv=None, prog=None):
+    p = parser(prog, __doc__)
+    out_option(p, "work-precision.png")
+    args = p.parse_args(argv)
+    root = checkout_with_cargo(prog)
     command = ["cargo", "run", "--release", "-p", "screen-studies", "--bin", "screen-run", "--", "work-precision"]
-    out = subprocess.run(command, cwd=ROOT, check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(command, cwd=root, check=True, capture_output=True, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     print(out)
     fig, axes = plotting.pyplot().subplots(1, 2, figsize=(11, 4.5), sharey=True)
@@ -31,8 +39,5 @@ def main():
         ax.grid(alpha=0.3, which="both")
         ax.legend()
     axes[0].set_ylabel("largest body error against the reference [m]")
-    plotting.save(fig, "work-precision.png")
-
-
-if __name__ == "__main__":
-    main()
+    args.out.mkdir(parents=True, exist_ok=True)
+    plotting.save(fig, args.out / "work-precision.png")
