@@ -6,9 +6,10 @@
   workspace and exempt): the crates share code through the library crates instead;
 - the README's layout names every crate under crates/ and every top-level folder.
 
-usage: check_repository.py    (exits 1 with the problems found)
+It prints the problems found and exits 1 if there are any.
 """
 
+import argparse
 import json
 import re
 import subprocess
@@ -91,6 +92,9 @@ def layout_gaps(files):
 
 
 def main():
+    argparse.ArgumentParser(
+        prog=sys.argv[0], description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    ).parse_args()
     files = git_files()
     problems = tracked_build_output(files) + dependencies_on_fmus() + layout_gaps(files)
     for problem in problems:

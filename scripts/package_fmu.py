@@ -111,6 +111,9 @@ def write_archive(output, entries):
 
 
 if __name__ == "__main__":
+    if sys.argv[1:2] in (["-h"], ["--help"]):
+        print(__doc__.replace("usage: package_fmu.py", f"usage: {sys.argv[0]}"))
+        sys.exit(0)
     if len(sys.argv) < 4:
         sys.exit(__doc__)
     main(*sys.argv[1:])

@@ -6,17 +6,16 @@ system binds the main job's default case, the one of the screen FMU's default m_
 feed_ratio). The system also carries OMSimulator's own annotation (SSP 1.0 allows a tool's
 annotations): without a master algorithm named there OMSimulator refuses to import the system;
 it names the fixed-step master at STEP.
-
-usage: write_ssp.py OUTPUT.ssp
 """
 
+import argparse
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
 from xml.sax.saxutils import quoteattr
 
 from package_fmu import write_archive
-from screen_fmu.paths import FMU_DIR, MOTOR_FMU, SCREEN_FMU
+from screen_fmu.paths import fmu_path
 from screen_fmu.scenarios import PAPER_CASES, paper_name, scenario
 from screen_fmu.slave import start_values
 
@@ -42,12 +41,12 @@ SYSTEM = "The suspended screen driven by its induction motor: the moment-speed l
 
 def default_case():
     """The name of the paper's case of the screen FMU's default m_n and feed_ratio."""
-    start = start_values(SCREEN_FMU)
+    start = start_values(fmu_path("SuspendedScreen"))
     return paper_name(start["m_n"], start["feed_ratio"])
 
 
 def model_description(fmu):
-    with zipfile.ZipFile(FMU_DIR / f"{fmu}.fmu") as z:
+    with zipfile.ZipFile(fmu_path(fmu)) as z:
         return ET.fromstring(z.read("modelDescription.xml"))
 
 
@@ -144,7 +143,7 @@ def parameter(name, value):
 
 def parameter_set(case):
     """The start values of the main job's scenario `case`, by component."""
-    start = scenario(case).resolved(start_values(MOTOR_FMU))
+    start = scenario(case).resolved(start_values(fmu_path("InductionMotor")))
     values = {"screen": start.screen_values(), "motor": start.motor_values()}
     lines = [parameter(f"{c}.{k}", v) for c in values for k, v in sorted(values[c].items())]
     return (
@@ -156,7 +155,7 @@ def parameter_set(case):
 def main(output):
     entries = {"SystemStructure.ssd": system_description().encode()}
     for _, fmu, _, _ in COMPONENTS:
-        entries[f"resources/{fmu}.fmu"] = (FMU_DIR / f"{fmu}.fmu").read_bytes()
+        entries[f"resources/{fmu}.fmu"] = fmu_path(fmu).read_bytes()
     for m_n, feed in PAPER_CASES:
         case = paper_name(m_n, feed)
         entries[f"resources/{case}.ssv"] = parameter_set(case).encode()
@@ -164,6 +163,8 @@ def main(output):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    p = argparse.ArgumentParser(
+        prog=sys.argv[0], description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    p.add_argument("output", metavar="OUTPUT.ssp", help="the SSP to write")
+    main(p.parse_args().output)
