@@ -13,8 +13,9 @@ e.g. a web explorer in the module `screen_fmu.explorer.serve`:
 
 A command writes under `--out` (default ./out of the current folder), never into the installed
 package or a checkout unless an option names the place. A `ScreenFmuError` (a user's mistake,
-a value an FMU refused, an FMU not found) and a mistaken option end the command with its text
-on one line of stderr and the exit status 2; the time a command took goes to stderr.
+a value an FMU refused, an FMU not found), a mistaken option and a module of an extra not
+installed end the command with one line on stderr and the exit status 2; the time a command
+took goes to stderr.
 """
 
 import argparse
@@ -29,6 +30,8 @@ from typing import NamedTuple
 from screen_fmu.errors import ScreenFmuError
 
 PROG = "screen-fmu"
+# The extra of the package that installs a module some commands import.
+EXTRAS = {"dask": "reproduction", "distributed": "reproduction", "libcosimpy": "libcosim"}
 OUT = Path("out")  # the default --out, relative to the current folder
 
 
@@ -137,6 +140,12 @@ def run(argv):
         module.main(argv[1:], prog)
     except ScreenFmuError as e:
         print(f"{prog}: {' '.join(str(e).split())}", file=sys.stderr)
+        return 2
+    except ModuleNotFoundError as e:
+        extra = EXTRAS.get((e.name or "").partition(".")[0])
+        if extra is None:
+            raise
+        print(f"{prog}: needs {e.name}, of the extra {extra}: pip install 'screen-fmu[{extra}]'", file=sys.stderr)
         return 2
     print(f"{prog}: took {time.perf_counter() - clock:.1f} s", file=sys.stderr)
     return 0

@@ -21,7 +21,6 @@ from pathlib import Path
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS
 from screen_fmu.command_line import parser, simulated_time
-from screen_fmu.errors import ScreenFmuError
 from screen_fmu.paths import OSP_STRUCTURE, fmu_path
 from screen_fmu.slave import start_values
 from screen_fmu.summary import Summary
@@ -30,11 +29,8 @@ NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
 
 
 def libcosimpy(name):
-    """The module libcosimpy.`name`; a ScreenFmuError naming the extra when it is not installed."""
-    try:
-        return importlib.import_module(f"libcosimpy.{name}")
-    except ImportError as e:
-        raise ScreenFmuError(f"libcosim needs libcosimpy: pip install 'screen-fmu[libcosim]' ({e})") from e
+    """The module libcosimpy.`name`, imported when a run needs it (libcosimpy is an extra)."""
+    return importlib.import_module(f"libcosimpy.{name}")
 
 
 def structure_with_step(step_ns, folder):
