@@ -5,13 +5,13 @@ import pickle
 import shutil
 import sys
 import tempfile
-import zipfile
 from pathlib import Path
 
+from screen_fmu.errors import ScreenFmuError
 from screen_fmu.reproduction import cases
 from screen_fmu.reproduction.plan import key
 
-# The package, shipped to a remote cluster's workers (a local cluster's have it installed).
+# The package, which the scheduler and the workers of a cluster import as installed there.
 PACKAGE = Path(__file__).resolve().parent.parent
 # The form of the cases' results, part of their cache key: a change of what a kind returns (the
 # transients' steady amplitudes A_x, A_y: 2) leaves the older entries unread.
@@ -84,14 +84,50 @@ def make_client(scheduler, workers, fmu_copies):
 
     if scheduler:
         client = Client(scheduler)
-        bundle = fmu_copies[0].parent / "reproduction-worker.zip"
-        with zipfile.ZipFile(bundle, "w") as z:
-            for module in sorted(PACKAGE.rglob("*.py")):
-                z.write(module, module.relative_to(PACKAGE.parent))
-        client.upload_file(str(bundle))
+        try:
+            check_cluster(client, scheduler)
+        except ScreenFmuError:
+            client.close()
+            raise
         fmu_ref = tuple(client.scatter([f.read_bytes() for f in fmu_copies], broadcast=True))
         return client, None, fmu_ref
     cluster = LocalCluster(
         n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
     )
     return Client(cluster), cluster, tuple(str(f) for f in fmu_copies)
+
+
+def sources_hash():
+    """The sha256 of the Python sources of the package screen_fmu as this process would import
+    it (None: not installed). Defined inside a function, it is sent to a cluster's processes
+    by value, so that they run it without importing screen_fmu."""
+
+    def installed():
+        import hashlib
+        import importlib.util
+        from pathlib import Path
+
+        spec = importlib.util.find_spec("screen_fmu")
+        if spec is None or not spec.submodule_search_locations:
+            return None
+        package = Path(next(iter(spec.submodule_search_locations)))
+        digest = hashlib.sha256()
+        for module in sorted(package.rglob("*.py")):
+            digest.update(str(module.relative_to(package)).encode() + b"\0" + module.read_bytes())
+        return digest.hexdigest()
+
+    return installed
+
+
+def check_cluster(client, scheduler):
+    """A ScreenFmuError unless the scheduler and every worker import the same screen_fmu as
+    this process (its sources and the data it reads installed there, e.g. from the wheel)."""
+    ours = sources_hash()()
+    theirs = {"the scheduler": client.run_on_scheduler(sources_hash())} | client.run(sources_hash())
+    other = sorted(where for where, found in theirs.items() if found != ours)
+    if other:
+        raise ScreenFmuError(
+            f"the Dask cluster at {scheduler} imports another screen_fmu than this one, or none, on "
+            f"{', '.join(other)}: install this one there, the same wheel as here (scripts/build-wheel; pip install "
+            "'screen_fmu-<version>-<tags>.whl[reproduction]') or this checkout's editable install"
+        )

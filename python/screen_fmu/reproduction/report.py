@@ -15,6 +15,14 @@ NAMES = ("steady", "transient", "half_turn", "figures", "conclusions", "sensitiv
 LATER = ("maxima", "preset", "rejudge")
 SECTIONS = [importlib.import_module(f"screen_fmu.reproduction.{name}") for name in NAMES]
 LATER_SECTIONS = [importlib.import_module(f"screen_fmu.reproduction.{name}") for name in LATER]
+# How to run the cases on a cluster of one's own, below the method.
+CLUSTER = (
+    "On a Dask cluster: start `dask scheduler` and `dask worker` processes in environments with the same "
+    "screen-fmu installed (`pip install 'screen_fmu-<version>-<tags>.whl[reproduction]'`, the wheel "
+    "`scripts/build-wheel` writes, or a checkout's `.venv`), then run `screen-fmu reproduce --scheduler ADDRESS`; "
+    "the FMUs go to the workers with the cases, and a cluster that imports another screen_fmu than the "
+    "command's is refused before any case runs."
+)
 
 
 def timed(ctx, modules, desc):
@@ -77,5 +85,7 @@ def header(ctx, meta):
         f"communication step; the feed's flights from its load on the sieve, sampled every "
         f"{1e3 * steps.fine_step:g} ms over the steady window. Defaults of docs/model.md throughout ({defaults}); "
         "the sensitivity and calibration sections change them only for their own runs.",
+        "",
+        CLUSTER,
         "",
     ]
