@@ -6,7 +6,8 @@ package reads (scripts/build-wheel runs it after scripts/build-fmus):
   from FMU_DIR, data/paper.csv, data/presets.csv and scripts/osp/OspSystemStructure.xml;
 - its wheel (pip wheel), tagged py3-none-PLATFORMS, where PLATFORMS are those every FMU holds
   binaries for: its linux64 library as manylinux_2_N_<machine>, N the newest glibc symbol
-  version the libraries need, and win_amd64 for binaries/win64; written to WHEEL_DIR.
+  version the libraries need, and win_amd64 for binaries/win64; written to WHEEL_DIR in place
+  of any wheel of the same version.
 """
 
 import argparse
@@ -92,6 +93,9 @@ def build(fmu_dir, wheel_dir):
         subprocess.run([*retag, "--platform-tag", tag, str(wheel)], check=True, stdout=subprocess.DEVNULL)
         (tagged,) = pure.glob("*.whl")
         wheel_dir.mkdir(parents=True, exist_ok=True)
+        version = "-".join(tagged.name.split("-")[:2])
+        for older in wheel_dir.glob(f"{version}-*.whl"):  # of other tags: one wheel of a version
+            older.unlink()
         return Path(shutil.copy(tagged, wheel_dir / tagged.name))
 
 

@@ -66,7 +66,7 @@ def monolithic_output(motor, *options):
         *options,
     ]
     root = checkout_with_cargo("screen-fmu communication-step")
-    return subprocess.run(command, cwd=root, check=True, capture_output=True, text=True).stdout
+    return subprocess.run(command, cwd=root, check=True, stdout=subprocess.PIPE, text=True).stdout
 
 
 def monolithic(case):

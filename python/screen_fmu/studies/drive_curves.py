@@ -28,7 +28,7 @@ def main(argv=None, prog=None):
     args = p.parse_args(argv)
     root = checkout_with_cargo(prog)
     command = ["cargo", "run", "--release", "-q", "-p", "drives", "--example", "curves"]
-    out = subprocess.run(command, cwd=root, check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(command, cwd=root, check=True, stdout=subprocess.PIPE, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     speed = [-float(r["omega"]) for r in rows]
     fig, ax = plotting.pyplot().subplots(figsize=(7, 4.5))

@@ -22,7 +22,7 @@ def main(argv=None, prog=None):
     args = p.parse_args(argv)
     root = checkout_with_cargo(prog)
     command = ["cargo", "run", "--release", "-p", "screen-studies", "--bin", "screen-run", "--", "work-precision"]
-    out = subprocess.run(command, cwd=root, check=True, capture_output=True, text=True).stdout
+    out = subprocess.run(command, cwd=root, check=True, stdout=subprocess.PIPE, text=True).stdout
     rows = list(csv.DictReader(io.StringIO(out)))
     print(out)
     fig, axes = plotting.pyplot().subplots(1, 2, figsize=(11, 4.5), sharey=True)
