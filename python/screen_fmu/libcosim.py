@@ -18,11 +18,12 @@ import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
-from screen_fmu import master
-from screen_fmu.case import DRIVE_MODELS
+from screen_fmu import checks, master
+from screen_fmu.case import DRIVE_MODELS, record_fits
 from screen_fmu.command_line import parser, simulated_time
+from screen_fmu.errors import ScreenFmuError
 from screen_fmu.paths import OSP_STRUCTURE, fmu_path
-from screen_fmu.slave import start_values
+from screen_fmu.slave import check_start, start_values
 from screen_fmu.summary import Summary
 
 NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
@@ -31,6 +32,11 @@ NS = "{http://opensimulationplatform.com/MSMI/OSPSystemStructure}"
 def libcosimpy(name):
     """The module libcosimpy.`name`, imported when a run needs it (libcosimpy is an extra)."""
     return importlib.import_module(f"libcosimpy.{name}")
+
+
+def last_error():
+    """libcosim's message of its last error."""
+    return libcosimpy("_internal").get_last_error_message()
 
 
 def structure_with_step(step_ns, folder):
@@ -55,10 +61,18 @@ class Execution:
         logging = libcosimpy("CosimLogging")
         # The engine traces every FMI call by default; only its errors are of interest here.
         logging.log_output_level(logging.CosimLogLevel.ERROR)
-        self.step_ns = int(step_ns)
+        self.step_ns = int(checks.number("step_ns", step_ns, "ns", positive=True))
+        # libcosim aborts the process when an FMU refuses a start value (an uncaught C++
+        # exception), so each FMU is given its start values through fmpy first, where a refusal
+        # is the FMU's own message.
+        for model, start in (("SuspendedScreen", screen_start), ("InductionMotor", motor_start)):
+            check_start(fmu_path(model), start or {})
         with tempfile.TemporaryDirectory() as folder:
             structure = str(structure_with_step(self.step_ns, folder))
-            self.execution = libcosimpy("CosimExecution").CosimExecution.from_osp_config_file(structure)
+            try:
+                self.execution = libcosimpy("CosimExecution").CosimExecution.from_osp_config_file(structure)
+            except AssertionError as e:
+                raise ScreenFmuError(f"libcosim: {e}") from None
         self.observer = libcosimpy("CosimObserver").CosimObserver.create_last_value()
         self.execution.add_observer(self.observer)
         self.index = {name: self.execution.slave_index_from_instance_name(name) for name in ("screen", "motor")}
@@ -83,7 +97,7 @@ class Execution:
         else:
             raise ValueError(f"cannot set {slave}.{name} of type {kind}")
         if not ok:
-            raise RuntimeError(f"libcosim refused {slave}.{name} = {value}")
+            raise ScreenFmuError(f"libcosim refused {slave}.{name} = {value}: {last_error()}")
 
     def reals(self, slave, names):
         refs = [self.vr[slave][n][0] for n in names]
@@ -93,21 +107,23 @@ class Execution:
 def run(step_ns, stop_time, screen_start=None, motor_start=None, stop_when_reversed_after=None, progress=None):
     """Steps the coupled FMUs to `stop_time` (s), or until omega changes sign after
     `stop_when_reversed_after` s. Returns a master.Record with the columns of master.run."""
+    step = checks.number("step_ns", step_ns, "ns", positive=True)
+    n_steps = max(1, int(round(checks.number("stop", stop_time, "s", positive=True) * 1e9 / step)))
+    record_fits(stop_time, step * 1e-9, n_steps)
     ex = Execution(step_ns, screen_start, motor_start)
-    screen_names = master.SCREEN_OUTPUTS + master.SCREEN_MEASURES
+    screen_names = master.screen_outputs(ex.vr["screen"])
     record = master.Record(["t", "M"] + screen_names + [f"drive_{n}" for n in master.DRIVE_OUTPUTS])
-    n_steps = int(round(stop_time * 1e9 / ex.step_ns))
     reversal = None if stop_when_reversed_after is None else master.Reversal(stop_when_reversed_after)
     # The engine initializes the slaves in its first step and observes from then on: the record
     # starts at t = h, where the machine has not yet left its rest state measurably (1e-10 m).
     for k in range(1, n_steps + 1):
         if not ex.execution.step():
-            raise RuntimeError(f"libcosim failed to step at {k * ex.step_ns} ns")
+            raise ScreenFmuError(f"libcosim failed to step at {k * ex.step_ns} ns: {last_error()}")
         t = k * ex.step_ns * 1e-9
         screen = ex.reals("screen", screen_names)
         motor = ex.reals("motor", master.DRIVE_OUTPUTS)
         record.rows.append([t, motor[0]] + screen + motor)
-        if reversal is not None and reversal.reached(t, screen[master.SCREEN_OUTPUTS.index("omega")]):
+        if reversal is not None and reversal.reached(t, screen[screen_names.index("omega")]):
             break
         if progress is not None:
             progress(t)
@@ -125,5 +141,9 @@ def main(argv=None, prog=None):
     motor = {"drive_model": DRIVE_MODELS[a.motor], "t_off": 2 * a.stop}
     with simulated_time() as progress:
         record = run(a.step_ns, a.stop, screen, motor, progress=progress)
-    s = Summary.of(record, a.stop, {**start_values(fmu_path("SuspendedScreen")), **screen}).steady
-    print(f"steady: A_x = {s.A_x:.5f} m  A_y = {s.A_y:.5f} m  omega = {s.omega:.3f} rad/s  k_p = {s.k_p:.3f}")
+    summary = Summary.of(record, a.stop, {**start_values(fmu_path("SuspendedScreen")), **screen})
+    s = summary.steady
+    if s is None:
+        print(f"steady: not measured: {summary.missing['steady']}")
+    else:
+        print(f"steady: A_x = {s.A_x:.5f} m  A_y = {s.A_y:.5f} m  omega = {s.omega:.3f} rad/s  k_p = {s.k_p:.3f}")

@@ -88,10 +88,15 @@ def compare(s, reference, changed):
     phase = "start_up" if "t_ramp" in changed else "coasting"
     against = "direct-on-line" if phase == "start_up" else "free coasting"
     ours, theirs = getattr(s, phase), getattr(reference, phase)
-    ratios = "  ".join(f"{q} {getattr(ours, q) / getattr(theirs, q):.2f}" for q in ("x", "y", "alpha"))
-    print(f"{phase.replace('_', '-')} maxima against {against}: {ratios} (ratio)")
+    label = f"{phase.replace('_', '-')} maxima against {against}"
+    if ours is None or theirs is None:
+        print(f"{label}: not compared: {(s.missing if ours is None else reference.missing)[phase]}")
+    else:
+        ratios = "  ".join(f"{q} {getattr(ours, q) / getattr(theirs, q):.2f}" for q in ("x", "y", "alpha"))
+        print(f"{label}: {ratios} (ratio)")
     if phase == "coasting":
-        print(f"coasting time: {s.coasting_time:.2f} s against {reference.coasting_time:.2f} s")
+        times = [f"{c.coasting_time:.2f} s" if c.coasting_time is not None else "not at rest" for c in (s, reference)]
+        print(f"coasting time: {times[0]} against {times[1]}")
     else:
         print(f"peak stator current: {s.I_peak:.1f} A against {reference.I_peak:.1f} A")
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from screen_fmu.layout import Layout
 from screen_fmu.slave import Slave
 
 
@@ -46,7 +47,9 @@ class Record:
         return self.array()[:, self.names.index(name)]
 
 
-SCREEN_OUTPUTS = ["x", "y", "alpha", "phi", "omega", "v_transport", "x_layer1", "x_layer2", "x_layer3", "x_layer4"]
+# The screen's body and vibrator outputs recorded at each point; then its layers' positions
+# (`screen_outputs`, as many as the FMU's layout has).
+BODY_OUTPUTS = ["x", "y", "alpha", "phi", "omega", "v_transport"]
 # What the screen measures itself, independently of the communication step (every 0.25 ms from
 # its dense output): over the last 2 s, and maxima since the start and since its t_since.
 SCREEN_MEASURES = [
@@ -64,6 +67,13 @@ SCREEN_MEASURES = [
     "alpha_max_since",
 ]
 DRIVE_OUTPUTS = ["M", "I_s", "P_el", "M_peak", "I_s_peak"]
+
+
+def screen_outputs(names):
+    """The outputs the master records of a screen with the variables `names`: the body's, its
+    layers' positions x_layer<i> (`layout.Layout`) and its measures, those it has."""
+    layers = Layout.of(names).layer_positions() if "x_layer1" in names else []
+    return [n for n in BODY_OUTPUTS + layers + SCREEN_MEASURES if n in names]
 
 
 def grid(stop_time, step, fine_step=None, fine_from=(), fine_for=0.0):
@@ -156,7 +166,7 @@ class Cosimulation:
             every,
             progress,
         )
-        names = [n for n in SCREEN_OUTPUTS + SCREEN_MEASURES if n in screen.vr] + list(extra)
+        names = screen_outputs(screen.vr) + list(extra)
         self.names = names
         self.outputs, self.omega_port, self.m_port = screen.port(names), screen.port(["omega"]), screen.port(["M"])
         self.omega_index = names.index("omega")

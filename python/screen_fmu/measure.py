@@ -3,6 +3,8 @@ measure themselves (the FMUs' own running measures are their outputs), and the t
 
 import numpy as np
 
+from screen_fmu.layout import Layout
+
 
 def amplitude_per_revolution(t, phi, v):
     """Median over complete vibrator revolutions of half the peak-to-peak of v, after
@@ -32,7 +34,7 @@ def steady(record, window):
     a_x = amplitude_per_revolution(t[sel], phi, record.column("x")[sel])
     a_y = amplitude_per_revolution(t[sel], phi, record.column("y")[sel])
     omega = float(np.mean(record.column("omega")[sel]))
-    layers = [record.column(f"x_layer{i}")[sel] for i in range(1, 5)]
+    layers = [record.column(name)[sel] for name in Layout.of(record.names).layer_positions()]
     span = t[sel][-1] - t[sel][0]
     v = float(np.mean([(x[-1] - x[0]) / span for x in layers]))
     return {"A_x": a_x, "A_y": a_y, "omega": omega, "v_transport": v}

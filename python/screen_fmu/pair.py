@@ -14,16 +14,14 @@ panel), and a start-up that ends within the window runs on the schedule unchange
 import contextlib
 import math
 import time
+from dataclasses import replace
 
 import numpy as np
 
 from screen_fmu import master
 from screen_fmu.case import schedule
-from screen_fmu.paths import MOTOR_FMU, SCREEN_FMU
-from screen_fmu.slave import Slave, start_values
-from screen_fmu.summary import Summary
-
-RUN_UP = 0.95  # the run-up ends at this share of the synchronous speed
+from screen_fmu.slave import Slave, close_all, start_values
+from screen_fmu.summary import RUN_UP, Summary
 
 
 def synchronous_speed(motor):
@@ -41,18 +39,21 @@ def run_up_end(record, motor):
 
 class Pair:
     """Both FMUs instantiated with a case's start values (the case's switch-off time resolved
-    from the motor's defaults where it leaves it to them)."""
+    from the motor's defaults where it leaves it to them): the case's FMUs, or those given."""
 
-    def __init__(self, case, screen_fmu=SCREEN_FMU, motor_fmu=MOTOR_FMU):
+    def __init__(self, case, screen_fmu=None, motor_fmu=None):
+        case = replace(case, fmu=screen_fmu or case.fmu, motor_fmu=motor_fmu or case.motor_fmu)
+        screen_fmu, motor_fmu = case.screen_path(), case.motor_path()
         self.case = case.resolved(start_values(motor_fmu))
         self.screen_parameters = self.case.screen_parameters(screen_fmu)
         self.motor_parameters = {**start_values(motor_fmu), **self.case.motor_values()}
         self.motor_defaults = start_values(motor_fmu)
-        self.screen = Slave(screen_fmu, "screen", self.case.screen_values())
+        # the motor first: the supply program is its own, and the screen's t_since follows t_off
+        self.motor = Slave(motor_fmu, "motor", self.case.motor_values())
         try:
-            self.motor = Slave(motor_fmu, "motor", self.case.motor_values())
-        except Exception:
-            self.screen.close()
+            self.screen = Slave(screen_fmu, "screen", self.case.screen_values())
+        except BaseException:
+            self.motor.close(quietly=True)
             raise
         self.wall = None  # the wall time of the last run's co-simulation loop, s
         self.stepping = None  # of it, the time in each FMU's fmi2DoStep: (screen, motor), s
@@ -66,7 +67,7 @@ class Pair:
         steps = self.case.steps
         run = master.Cosimulation(self.screen, self.motor, self.points(), steps.derivatives, progress=progress)
         clock, stepping = time.perf_counter(), (self.screen.stepping, self.motor.stepping)
-        if steps.fine_step is not None:
+        if steps.fine_step is not None and steps.fine_run_up:
             self._fine_run_up(run)
         record = run.go(stop_when_reversed_after=self.case.t_off)
         self.wall = time.perf_counter() - clock
@@ -97,18 +98,22 @@ class Pair:
         run.reschedule(np.concatenate([run.points[: run.k + 1], coarse, after_off]))
 
     def summary(self, record):
-        return Summary.of(record, self.case.t_off, self.screen_parameters)
+        """What the run measured (`summary.Summary`), and what it did not."""
+        run_up = run_up_end(record, self.motor_parameters)
+        return Summary.of(record, self.case.t_off, self.screen_parameters, self.case.drive.model, run_up)
 
-    def close(self):
-        self.screen.close()
-        self.motor.close()
+    def close(self, quietly=False):
+        close_all([self.screen, self.motor], quietly)
 
 
 @contextlib.contextmanager
-def open_pair(case, screen_fmu=SCREEN_FMU, motor_fmu=MOTOR_FMU):
-    """The `Pair` of `case` (the FMUs packaged by scripts/build-fmus unless given), closed after."""
+def open_pair(case, screen_fmu=None, motor_fmu=None):
+    """The `Pair` of `case` (its FMUs unless given), closed after; an error while closing
+    after an error of the run does not hide that one."""
     pair = Pair(case, screen_fmu, motor_fmu)
     try:
         yield pair
-    finally:
-        pair.close()
+    except BaseException:
+        pair.close(quietly=True)
+        raise
+    pair.close()

@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 
-from conftest import DATA
+from fmus import DATA
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS
 from screen_fmu.slave import Slave

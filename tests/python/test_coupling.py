@@ -118,7 +118,10 @@ def test_the_main_command_summarises_its_own_run(tmp_path):
     assert printed(out, "steady", "A_x") == pytest.approx(c["A_x"][at_off], abs=5e-6)
     assert printed(out, "start-up maxima", "y") == pytest.approx(c["y_max"][at_off], abs=5e-6)
     assert printed(out, "coasting maxima", "alpha") == pytest.approx(c["alpha_max_since"][-1], abs=5e-6)
-    assert printed(out, "coasting time", None) == pytest.approx(c["t"][-1] - 2.0, abs=5e-3)
+    # 1 s after the switch-off the vibrator still turns: no coasting time, its speed at the stop
+    assert printed(out, "coasting time: not at rest by the stop at 3 s,", "omega") == pytest.approx(
+        c["omega"][-1], abs=5e-3
+    )
     assert printed(out, "peak motor moment", None) == pytest.approx(c["drive_M_peak"][-1], abs=0.05)
     # the supply off, the stator carries no current
     assert np.max(np.abs(c["drive_I_s"][c["t"] >= 2.5])) < 1e-2

@@ -8,7 +8,7 @@ import math
 
 import pytest
 
-from conftest import built, check_package
+from fmus import built, check_package
 from kloss import kloss
 from screen_fmu import master
 from screen_fmu.case import DRIVE_MODELS

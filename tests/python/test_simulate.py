@@ -18,12 +18,14 @@ import numpy as np
 import pytest
 from fmpy.util import read_csv
 
-from conftest import built
+from fmus import built
+from screen_fmu import slave
 from screen_fmu.master import SCREEN_MEASURES
 from screen_fmu.paths import ROOT
 
 # Per column: the largest difference accepted (SI units). About 1 % of each quantity's swing
-# in steady operation, and of the energies over the run.
+# in steady operation, and of the energies over the run; the feed's columns and layers those
+# of the FMU's layout (`screen_tolerances`).
 SCREEN = {
     "x": 3e-5,
     "y": 3e-5,
@@ -38,19 +40,12 @@ SCREEN = {
     "P": 10.0,
     "F_sieve": 80.0,
     "v_transport": 5e-3,
-    "x_layer1": 1e-3,
-    "x_layer2": 1e-3,
-    "x_layer3": 1e-3,
-    "x_layer4": 1e-3,
     "E_mech": 1.0,
     "W_drive": 1.0,
     "D_bearing": 1.0,
     "D_rope": 1.0,
     "D_impact": 1.0,
     "D_friction": 1.0,
-    # The feed elements fly a few millimetres above the sieve.
-    **{f"y_{i}{j}": 1e-4 for i in range(1, 5) for j in range(1, 5)},
-    **{f"y_sieve{j}": 3e-5 for j in range(1, 5)},
     # The running measures: amplitudes and maxima as the displacements, means as their quantities.
     **{q: 3e-5 for q in SCREEN_MEASURES if not q.endswith("_mean")},
     "omega_mean": 1e-1,
@@ -59,7 +54,17 @@ SCREEN = {
 # The motor through its run-up, steady running and switch-off: about 1 % of the swing of each
 # (the moment's 140 N·m at switch-on, the current's 38 A, the power's 12 kW).
 MOTOR = {"M": 1.0, "I_s": 0.3, "P_el": 100.0, "M_peak": 1.0, "I_s_peak": 0.3}
-TOLERANCES = {"SuspendedScreen": SCREEN, "InductionMotor": MOTOR}
+
+
+def screen_tolerances(path):
+    """SCREEN with the layers' positions and the feed elements and sieve points of the FMU's
+    layout: the feed elements fly a few millimetres above the sieve."""
+    layout = slave.layout(path)
+    feed = {name: 1e-3 for name in layout.layer_positions()} | {name: 1e-4 for name in layout.elements()}
+    return SCREEN | feed | {name: 3e-5 for name in layout.sieve()}
+
+
+TOLERANCES = {"SuspendedScreen": screen_tolerances, "InductionMotor": lambda path: MOTOR}
 
 
 @pytest.mark.parametrize("model", list(TOLERANCES))
@@ -79,7 +84,7 @@ def test_the_default_experiment_matches_the_reference_the_fmu_carries(model, tmp
     assert result["time"][-1] == 20.0
     np.testing.assert_allclose(result["time"], reference["time"], rtol=0, atol=1e-12)
     outputs = [name for name in result.dtype.names if name != "time"]
-    tolerances = TOLERANCES[model]
+    tolerances = TOLERANCES[model](path)
     assert sorted(outputs) == sorted(tolerances), "every output has its stated tolerance"
     for name in outputs:
         deviation = np.abs(result[name] - reference[name])

@@ -5,7 +5,7 @@ import sys
 
 from fmpy import read_model_description
 
-from conftest import check_package
+from fmus import check_package
 from screen_fmu.paths import FMU_DIR, MOTOR_FMU, ROOT
 
 

@@ -11,7 +11,7 @@ from dataclasses import asdict
 
 import numpy as np
 
-from screen_fmu import master
+from screen_fmu import master, slave
 from screen_fmu.reproduction.cosim import (
     STEPS,
     cosimulate,
@@ -29,16 +29,21 @@ from screen_fmu.summary import Steady, Summary, row_at
 STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
 # how long a transient may coast after its switch-off before it is cut short
 COASTING = 120.0
-# the feed elements' normal displacements (y_ij: layer i from the sieve up, column j) and the
-# sieve's under each column, sampled only for the traces of the column figures
-COLUMN_OUTPUTS = [f"y_{i}{j}" for i in range(1, 5) for j in range(1, 5)] + [f"y_sieve{j}" for j in range(1, 5)]
+
+
+def column_outputs(screen_fmu):
+    """The feed elements' normal displacements (layer by layer from the sieve up) and the
+    sieve's under each column, of the FMU's layout: sampled only for the column figures' traces."""
+    layout = slave.layout(screen_fmu)
+    return layout.elements() + layout.sieve()
 
 
 def steady_case(spec, fmu):
     """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
     stop = float(spec.get("stop", 12.0))
-    extra = ["F_sieve"] + (COLUMN_OUTPUTS if spec.get("trace") else [])
+    columns = column_outputs(fmu_file(fmu[0])) if spec.get("trace") else []
+    extra = ["F_sieve"] + columns
     record = cosimulate(fmu, spec, stop, stop, fine_from=STEADY_FINE, extra=extra)
     names, arr = record.names, record.array()
     t = arr[:, 0]
@@ -52,10 +57,9 @@ def steady_case(spec, fmu):
     if spec.get("trace"):
         keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
         out["trace"] = {
-            n: arr[keep, names.index(n)].tolist()
-            for n in ("t", "x", "y", "alpha", "phi", "F_sieve") + tuple(COLUMN_OUTPUTS)
+            n: arr[keep, names.index(n)].tolist() for n in ("t", "x", "y", "alpha", "phi", "F_sieve", *columns)
         }
-        out["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in COLUMN_OUTPUTS}
+        out["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in columns}
     return out
 
 

@@ -5,6 +5,7 @@ traces the steady and transient sections' cases keep."""
 import numpy as np
 
 from screen_fmu import paper, plotting
+from screen_fmu.layout import Layout
 from screen_fmu.reproduction.plan import COLUMN_FEEDS, SPEED_FEEDS, T_OFF
 
 
@@ -67,15 +68,17 @@ def figures(found, fig_dir):
                 continue
             tr = s["trace"]
             rest = s.get("trace_rest", {})
+            layout = Layout.of(tr)
             t = np.array(tr["t"])
             turns = abs(tr["phi"][-1] - tr["phi"][0]) / (2 * np.pi)
-            fig, axes = plt.subplots(5, 1, figsize=(10, 11), sharex=True)
-            for j in range(1, 5):
+            fig, axes = plt.subplots(layout.columns + 1, 1, figsize=(10, 11), sharex=True)
+            for j, sieve in enumerate(layout.sieve(), start=1):
                 ax = axes[j - 1]
-                ys = np.array(tr[f"y_sieve{j}"]) - rest.get(f"y_sieve{j}", 0.0)
-                for i in range(1, 5):
-                    yi = np.array(tr[f"y_{i}{j}"]) - rest.get(f"y_{i}{j}", 0.0)
-                    ax.plot(t, 1e3 * yi, lw=0.8, color=f"C{i - 1}", label=f"layer {i}: y_{i}j")
+                ys = np.array(tr[sieve]) - rest.get(sieve, 0.0)
+                for i in range(1, layout.layers + 1):
+                    name = layout.element(i, j)
+                    yi = np.array(tr[name]) - rest.get(name, 0.0)
+                    ax.plot(t, 1e3 * yi, lw=0.8, color=f"C{i - 1}", label=f"layer {i}: {layout.element(i, 'j')}")
                 ax.plot(t, 1e3 * ys, lw=1.4, color="k", ls="--", label="sieve under the column: y_sieve_j")
                 ax.set_ylabel(f"column j = {j}\n[mm]")
                 ax.grid(alpha=0.3)
@@ -83,10 +86,10 @@ def figures(found, fig_dir):
             fig.legend(
                 handles, labels, loc="upper center", bbox_to_anchor=(0.5, 0.955), ncol=5, fontsize=8, frameon=False
             )
-            axes[4].plot(t, tr["F_sieve"], lw=0.8, color="C3")
-            axes[4].set_ylabel("F_sieve [N]")
-            axes[4].set_xlabel("t [s]")
-            axes[4].grid(alpha=0.3)
+            axes[-1].plot(t, tr["F_sieve"], lw=0.8, color="C3")
+            axes[-1].set_ylabel("F_sieve [N]")
+            axes[-1].set_xlabel("t [s]")
+            axes[-1].grid(alpha=0.3)
             fig.suptitle(
                 f"m_n = {m:.0f} kg, feed {100 * f:.0f} % of m_o, steady state ({turns:.1f} vibrator revolutions "
                 f"before 12 s): normal displacements of the feed elements\nof each column (layer i from the "
