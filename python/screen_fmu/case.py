@@ -77,10 +77,11 @@ class Machine:
             if value is not None:
                 checks.number(name, value)
 
-    def values(self, t_since):
-        """The screen's start values, its second maxima counting from `t_since`."""
+    def values(self, t_since=None):
+        """The screen's start values, its second maxima counting from `t_since` (if given)."""
         case = {"m_n": self.m_n, "feed_ratio": self.feed}
-        return {**{k: float(v) for k, v in case.items() if v is not None}, "t_since": t_since, **self.parameters}
+        since = {} if t_since is None else {"t_since": t_since}
+        return {**{k: float(v) for k, v in case.items() if v is not None}, **since, **self.parameters}
 
 
 @dataclass(frozen=True)

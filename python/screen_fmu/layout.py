@@ -20,12 +20,12 @@ class Layout:
     def of(cls, names):
         """The layout of an FMU (or a record, or a trace) from its variable names: as many
         columns as `y_sieve<j>` and as many layers as `x_layer<i>` (or, without those, as feed
-        elements in column 1)."""
+        elements in column 1); a master's record has the layers' positions only (0 columns)."""
         names = list(names)
         columns, layers = (_count(names, prefix) for prefix in ("y_sieve", "x_layer"))
         if columns and not layers:
             layers = max(_count(names, "y_", "1"), _count(names, "y_", "_1"))
-        if not columns or not layers:
+        if not columns and not layers:
             raise ScreenFmuError(
                 f"no feed layout among the variables ({columns} y_sieve<j>, {layers} x_layer<i>): "
                 "not a SuspendedScreen FMU or its record"

@@ -58,14 +58,16 @@ class Pair:
         self.wall = None  # the wall time of the last run's co-simulation loop, s
         self.stepping = None  # of it, the time in each FMU's fmi2DoStep: (screen, motor), s
 
-    def points(self):
-        c = self.case
+    def points(self, case=None):
+        """The communication points of the pair's case (or of `case`, another of the same FMUs)."""
+        c = case or self.case
         return schedule(c.stop, c.steps, c.motor_values(), self.motor_defaults)
 
-    def run(self, progress=None):
-        """The co-simulation's Record (`master.run`'s columns); its loop's wall time in `wall`."""
+    def run(self, progress=None, extra=()):
+        """The co-simulation's Record (`master.run`'s columns and the screen's outputs `extra`);
+        its loop's wall time in `wall`."""
         steps = self.case.steps
-        run = master.Cosimulation(self.screen, self.motor, self.points(), steps.derivatives, progress=progress)
+        run = self.cosimulation(progress, extra)
         clock, stepping = time.perf_counter(), (self.screen.stepping, self.motor.stepping)
         if steps.fine_step is not None and steps.fine_run_up:
             self._fine_run_up(run)
@@ -73,6 +75,11 @@ class Pair:
         self.wall = time.perf_counter() - clock
         self.stepping = (self.screen.stepping - stepping[0], self.motor.stepping - stepping[1])
         return record
+
+    def cosimulation(self, progress=None, extra=()):
+        """The pair's `master.Cosimulation` over the case's communication points, at the start."""
+        steps = self.case.steps
+        return master.Cosimulation(self.screen, self.motor, self.points(), steps.derivatives, 1, extra, progress)
 
     def _fine_run_up(self, run):
         """Pauses at the end of the fine window after the switch-on; if the run-up has not

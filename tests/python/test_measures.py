@@ -8,6 +8,7 @@ import pytest
 
 from screen_fmu import master, measure
 from screen_fmu.case import DRIVE_MODELS
+from screen_fmu.layout import Layout
 from screen_fmu.slave import Slave
 
 STOP, T_SINCE, STEP = 6.0, 4.0, 5e-4
@@ -28,7 +29,7 @@ def test_the_window_measures_are_those_of_the_sampled_run(record):
     sampled = measure.steady(record, 2.0)
     # The layers' mean displacement, as the FMU takes it.
     t = record.column("t")
-    feed = np.mean([record.column(f"x_layer{i}") for i in range(1, 5)], axis=0)
+    feed = np.mean([record.column(name) for name in Layout.of(record.names).layer_positions()], axis=0)
     window = t >= STOP - 2.0 - 1e-9
     v = (feed[window][-1] - feed[window][0]) / 2.0
     phi = record.column("phi")[window]

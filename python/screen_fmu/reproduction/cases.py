@@ -7,21 +7,13 @@ fine step over the steady window. The figures are `summary.Summary`'s."""
 
 import json
 import math
-from dataclasses import asdict
+from dataclasses import asdict, replace
 
 import numpy as np
 
 from screen_fmu import master, slave
-from screen_fmu.reproduction.cosim import (
-    STEPS,
-    cosimulate,
-    coupled,
-    drive_sense,
-    fmu_file,
-    schedule,
-    screen_parameters,
-    screen_values,
-)
+from screen_fmu.pair import open_pair
+from screen_fmu.reproduction.cosim import STEPS, case_of, cosimulate, drive_sense
 from screen_fmu.slave import Slave
 from screen_fmu.summary import Steady, Summary, row_at
 
@@ -42,12 +34,12 @@ def steady_case(spec, fmu):
     """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
     stop = float(spec.get("stop", 12.0))
-    columns = column_outputs(fmu_file(fmu[0])) if spec.get("trace") else []
-    extra = ["F_sieve"] + columns
-    record = cosimulate(fmu, spec, stop, stop, fine_from=STEADY_FINE, extra=extra)
+    case = case_of(spec, fmu, stop, fine_from=STEADY_FINE)
+    columns = column_outputs(case.screen_path()) if spec.get("trace") else []
+    record = cosimulate(case, extra=["F_sieve"] + columns)
     names, arr = record.names, record.array()
     t = arr[:, 0]
-    parameters = screen_parameters(spec, fmu_file(fmu[0]))
+    parameters = case.screen_parameters()
     ends = np.arange(12.0, stop + 1e-9, 2.0)
     windows = [asdict(Steady.at(record, row_at(record, end), parameters)) for end in ends]
     out = dict(windows[0])
@@ -105,24 +97,26 @@ def transient_cases(specs, fmu):
     last goes from rest, and at the communication point before each earlier switch-off it is
     saved, switched off there (the motor's t_off and the screen's t_since are tunable), run to
     the end of its coasting and taken back. Each run has the communication points it has on its
-    own (`cosim.schedule`; `Cosimulation.reschedule` checks those run so far), so a case gives
+    own (`Pair.points`; `Cosimulation.reschedule` checks those run so far), so a case gives
     bit for bit what it gives alone. The results in the order of `specs`."""
     assert len({start_up(s) for s in specs}) == 1, "one start-up"
     t_offs = sorted({float(s["t_off"]) for s in specs})
     records = {}
-    with coupled(fmu, specs[0], t_offs[-1]) as (screen, motor, drive):
-        run = master.Cosimulation(screen, motor, schedule(fmu, drive, t_offs[-1] + COASTING), derivatives=True)
+    last = case_of(specs[0], fmu, t_offs[-1] + COASTING, t_offs[-1])
+    with open_pair(last) as pair:
+        run = pair.cosimulation()
         for t_off in t_offs[:-1]:
             run.go(until=int(np.searchsorted(run.points, t_off)) - 1)
             saved = run.save()
-            run.reschedule(schedule(fmu, {**drive, "t_off": t_off}, t_off + COASTING))
-            screen.set("t_since", t_off)
-            motor.set("t_off", t_off)
+            earlier = replace(last, supply=replace(last.supply, t_off=t_off), stop=t_off + COASTING)
+            run.reschedule(pair.points(earlier))
+            pair.screen.set("t_since", t_off)
+            pair.motor.set("t_off", t_off)
             records[t_off] = run.go(stop_when_reversed_after=t_off)
             run.restore(saved)
             run.free(saved)
         records[t_offs[-1]] = run.go(stop_when_reversed_after=t_offs[-1])
-    parameters = screen_parameters(specs[0], fmu_file(fmu[0]))
+    parameters = last.screen_parameters()
     return [transient_result(s, records[float(s["t_off"])], parameters) for s in specs]
 
 
@@ -143,9 +137,9 @@ def half_turn_trial(fmu, spec, moment, sense):
     10 s? Stops as soon as omega reverses (or the constant resistance M_r holds the rotor):
     with a constant moment no later swing gets further. Looked at every spec["step"] (default
     STEPS.step): Table 3's moments are the same at 1 ms (docs/performance.md)."""
-    screen_fmu = fmu_file(fmu[0])
-    screen = Slave(screen_fmu, "screen", screen_values(spec, screen_fmu))
-    beta = screen_parameters(spec, screen_fmu)["beta"]
+    case = case_of(spec, fmu, 10.0)
+    screen = Slave(case.screen_path(), "screen", case.machine.values())
+    beta = case.screen_parameters()["beta"]
 
     def over_the_top(row):
         # the unbalance hangs at phi + beta = -pi/2; the top is -3pi/2 (negative sense) or +pi/2
@@ -176,8 +170,8 @@ def half_turn_trial(fmu, spec, moment, sense):
 
 def half_turn_case(spec, fmu):
     """The minimal constant moment for the first half-turn, by bisection to `tol` N·m."""
-    p = screen_parameters(spec, fmu_file(fmu[0]))
-    sense = drive_sense(spec, fmu_file(fmu[1]))
+    case = case_of(spec, fmu, 10.0)
+    p, sense = case.screen_parameters(), drive_sense(case)
     weight = p["m_n"] * p["g"] * p["e"]  # the unbalance's static moment arm times its weight
     tol = float(spec.get("tol", 0.01))
     lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(spec.get("params", {}).get("M_r", 0.0)) + 0.5
@@ -198,7 +192,7 @@ def half_turn_case(spec, fmu):
 
 
 def half_turn_trial_case(spec, fmu):
-    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(spec, fmu_file(fmu[1])))
+    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(case_of(spec, fmu, 10.0)))
 
 
 KINDS = {

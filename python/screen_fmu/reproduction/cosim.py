@@ -1,21 +1,23 @@
-"""One case's co-simulation on a Dask worker: the SuspendedScreen FMU with the InductionMotor
-FMU's Kloss law (drive_model 1) in the loop on `master.run`, each input extrapolated with the
-other FMU's output derivative (d omega/dt, dM/dt), at the main job's communication steps
-(`case.Steps`, on `case.schedule`).
+"""One case's co-simulation on a Dask worker: a spec of the reproduction made a `case.Case` (the
+SuspendedScreen FMU with the InductionMotor FMU's Kloss law, drive_model 1, in the loop), run as
+`pair.Pair` runs every case, each input extrapolated with the other FMU's output derivative
+(d omega/dt, dM/dt), on the reproduction's own step program `STEPS`: the main job's
+communication steps (`case.Steps`, on `case.schedule`) with the fine windows only, not the
+pair's fine run-up.
 The figures are the screen's own measures, sampled inside the FMU from its dense output whatever
 the step. Nothing here touches the report: a case returns plain numbers (and short traces)."""
 
-import contextlib
 import hashlib
 import os
 import tempfile
+from dataclasses import replace
 
-from screen_fmu import master, paper
-from screen_fmu.case import DRIVE_MODELS, Steps
-from screen_fmu.case import schedule as case_schedule
-from screen_fmu.slave import Slave, start_values
+from screen_fmu import paper
+from screen_fmu.case import DRIVE_MODELS, Case, Steps
+from screen_fmu.pair import open_pair
+from screen_fmu.slave import start_values
 
-STEPS = Steps()
+STEPS = Steps(fine_run_up=False)
 
 _FMU_FILES = {}
 
@@ -42,15 +44,6 @@ def screen_values(spec, screen_fmu):
     return start
 
 
-def screen_parameters(spec, screen_fmu):
-    """Every screen parameter of a spec's run: its start values over the FMU's defaults."""
-    return {**start_values(screen_fmu), **screen_values(spec, screen_fmu)}
-
-
-def drive_sense(spec, motor_fmu):
-    return float(spec.get("drive", {}).get("sense", start_values(motor_fmu)["sense"]))
-
-
 def drive_values(spec, motor_fmu, t_off):
     """Motor start values of a spec: the Kloss drive switched off at `t_off`, factors on the
     drive's defaults ("drive_scale") and overridden values ("drive", e.g. its switch-on t_on)."""
@@ -58,30 +51,23 @@ def drive_values(spec, motor_fmu, t_off):
     return {"drive_model": DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.get("drive", {})}
 
 
-@contextlib.contextmanager
-def coupled(fmus, spec, t_off):
-    """The screen and the Kloss drive of a spec at rest, the supply on at the drive's t_on
-    (default 0) and off at `t_off` (from when the screen's `*_max_since` count): (screen, motor,
-    the motor's start values), closed after."""
+def case_of(spec, fmus, stop, t_off=None, fine_from=()):
+    """The `Case` of a spec: run to `stop`, the supply off at `t_off` (default: at the stop, from
+    when the screen's `*_max_since` count), the fine step also from the instants `fine_from`, on
+    the FMUs `fmus` (paths or bytes)."""
     screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
-    screen = Slave(screen_fmu, "screen", dict(screen_values(spec, screen_fmu), t_since=t_off))
-    drive = drive_values(spec, motor_fmu, t_off)
-    motor = Slave(motor_fmu, "motor", drive)
-    try:
-        yield screen, motor, drive
-    finally:
-        screen.close()
-        motor.close()
+    t_off = stop if t_off is None else t_off
+    case = Case(steps=replace(STEPS, fine_from=tuple(fine_from)), stop=stop, fmu=screen_fmu, motor_fmu=motor_fmu)
+    return case.with_screen(screen_values(spec, screen_fmu)).with_motor(drive_values(spec, motor_fmu, t_off))
 
 
-def schedule(fmus, drive, stop, fine_from=()):
-    """The communication points to `stop` of the motor's start values `drive` (`case.schedule`)."""
-    return case_schedule(stop, STEPS, drive, start_values(fmu_file(fmus[1])), fine_from)
+def drive_sense(case):
+    """The sense of a case's drive (its own, or the motor FMU's default)."""
+    return float(case.drive.parameters.get("sense", start_values(case.motor_path())["sense"]))
 
 
-def cosimulate(fmus, spec, stop, t_off, fine_from=(), **options):
-    """A spec's co-simulation from rest to `stop` (`coupled`, `schedule`) on master.run with
-    `options`: its Record."""
-    with coupled(fmus, spec, t_off) as (screen, motor, drive):
-        points = schedule(fmus, drive, stop, fine_from)
-        return master.run(screen, motor, stop, STEPS.step, derivatives=True, points=points, **options)
+def cosimulate(case, extra=()):
+    """A case's co-simulation from rest to its stop (as `pair.Pair` runs it, with the outputs
+    `extra` recorded too): its Record."""
+    with open_pair(case) as pair:
+        return pair.run(extra=extra)

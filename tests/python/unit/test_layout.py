@@ -44,6 +44,7 @@ def test_the_master_records_the_layers_of_the_layout():
     assert screen_outputs(["omega"]) == ["omega"], "a held speed has no layers"
 
 
-def test_names_without_a_layout_are_refused():
+def test_a_record_has_the_layers_only_and_names_without_a_layout_are_refused():
+    assert Layout.of(["t", "x", "x_layer1", "x_layer2"]) == Layout(0, 2)
     with pytest.raises(ScreenFmuError):
         Layout.of(["M", "omega", "I_s"])
