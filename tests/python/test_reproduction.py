@@ -33,8 +33,8 @@ def test_reduced_reproduction(fmu_path, tmp_path):
     assert set(found.steady) == {(11.0, 0.001), (11.0, 0.4)}
     for case, s in found.steady.items():
         ax, ay = paper.value(*case, "A_x"), paper.value(*case, "A_y")
-        assert abs(s["A_x"] / ax - 1) < 0.07, (case, s["A_x"], ax)
-        assert abs(s["A_y"] / ay - 1) < 0.07, (case, s["A_y"], ay)
+        assert abs(s.A_x / ax - 1) < 0.07, (case, s.A_x, ax)
+        assert abs(s.A_y / ay - 1) < 0.07, (case, s.A_y, ay)
 
     # the first half-turn with the increased resistance within 3 % of Table 3
     m = found.half_turn[(11.0, 0.4, True)]

@@ -14,8 +14,9 @@ from screen_fmu.reproduction.plan import key
 # The package, which the scheduler and the workers of a cluster import as installed there.
 PACKAGE = Path(__file__).resolve().parent.parent
 # The form of the cases' results, part of their cache key: a change of what a kind returns (the
-# transients' steady amplitudes A_x, A_y: 2) leaves the older entries unread.
-RESULTS_FORM = "2"
+# transients' steady amplitudes A_x, A_y: 2; the results as dataclasses of `cases`: 3) leaves the
+# older entries unread.
+RESULTS_FORM = "3"
 # The order the cases are submitted in, by kind.
 ORDER = {"transient": 0, "half_turn": 1, "half_turn_trial": 2, "steady": 3}
 

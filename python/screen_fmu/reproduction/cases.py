@@ -7,7 +7,7 @@ fine step over the steady window. The figures are `summary.Summary`'s."""
 
 import json
 import math
-from dataclasses import asdict, replace
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 
@@ -30,6 +30,49 @@ def column_outputs(screen_fmu):
     return layout.elements() + layout.sieve()
 
 
+@dataclass(frozen=True)
+class SteadyResult(Steady):
+    """A steady case (a row of the steady table): the measures over [10, 12] s, those of each
+    later 2-s window (`windows`, the first of them that one), the regularity of the feed's
+    flights (`stroke_measures`) and, for the column figures, the trace of the last 0.3 s with
+    the rest state of each traced output."""
+
+    windows: tuple = ()
+    d1: float = math.nan
+    d2: float = math.nan
+    flight_share: float = math.nan
+    trace: dict | None = None
+    trace_rest: dict | None = None
+
+
+@dataclass(frozen=True)
+class TransientResult:
+    """A transient case (one switch-off time of a row of Tables 1–2): the steady amplitudes
+    before the switch-off, the start-up maxima read there, the coasting maxima and the coasting
+    time to rest; for the speed figures, the trace of omega."""
+
+    A_x: float
+    A_y: float
+    x_start_up: float
+    y_start_up: float
+    alpha_start_up: float
+    x_coasting: float
+    y_coasting: float
+    alpha_coasting: float
+    coasting_time: float | None
+    trace: dict | None = None
+
+
+@dataclass(frozen=True)
+class HalfTurnResult:
+    """The first half-turn's minimal moment (a cell of Table 3): the smallest moment found to
+    lift the unbalance over the top, the largest found not to, N·m, and the trials it took."""
+
+    M_min: float
+    M_fail: float
+    trials: int
+
+
 def steady_case(spec, fmu):
     """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
@@ -41,18 +84,16 @@ def steady_case(spec, fmu):
     t = arr[:, 0]
     parameters = case.screen_parameters()
     ends = np.arange(12.0, stop + 1e-9, 2.0)
-    windows = [asdict(Steady.at(record, row_at(record, end), parameters)) for end in ends]
-    out = dict(windows[0])
-    out["windows"] = windows
+    windows = tuple(Steady.at(record, row_at(record, end), parameters) for end in ends)
     sel = (t >= 10.0 - 1e-9) & (t <= 12.0 + 1e-9)
-    out.update(stroke_measures(arr[sel], names))
+    traced = {}
     if spec.get("trace"):
         keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
-        out["trace"] = {
+        traced["trace"] = {
             n: arr[keep, names.index(n)].tolist() for n in ("t", "x", "y", "alpha", "phi", "F_sieve", *columns)
         }
-        out["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in columns}
-    return out
+        traced["trace_rest"] = {n: float(arr[0, names.index(n)]) for n in columns}
+    return SteadyResult(**asdict(windows[0]), windows=windows, **stroke_measures(arr[sel], names), **traced)
 
 
 def stroke_measures(arr, names):
@@ -123,13 +164,9 @@ def transient_cases(specs, fmu):
 def transient_result(spec, record, parameters):
     """A transient's figures (`transient_case`) from its record and the screen's parameters."""
     s = Summary.of(record, float(spec["t_off"]), parameters)
-    out = {"A_x": s.steady.A_x, "A_y": s.steady.A_y}
-    for phase in ("start_up", "coasting"):
-        out |= {f"{q}_{phase}": v for q, v in asdict(getattr(s, phase)).items()}
-    out["coasting_time"] = s.coasting_time
-    if spec.get("trace"):
-        out["trace"] = {"t": record.column("t").tolist(), "omega": record.column("omega").tolist()}
-    return out
+    maxima = {f"{q}_{phase}": v for phase in ("start_up", "coasting") for q, v in asdict(getattr(s, phase)).items()}
+    trace = {"t": record.column("t").tolist(), "omega": record.column("omega").tolist()} if spec.get("trace") else None
+    return TransientResult(s.steady.A_x, s.steady.A_y, **maxima, coasting_time=s.coasting_time, trace=trace)
 
 
 def half_turn_trial(fmu, spec, moment, sense):
@@ -188,7 +225,7 @@ def half_turn_case(spec, fmu):
             hi = mid
         else:
             lo = mid
-    return {"M_min": float(hi), "M_fail": float(lo), "trials": trials}
+    return HalfTurnResult(float(hi), float(lo), trials)
 
 
 def half_turn_trial_case(spec, fmu):

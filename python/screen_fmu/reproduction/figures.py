@@ -64,10 +64,10 @@ def figures(found, fig_dir):
     for m in paper.UNBALANCES:
         for f in COLUMN_FEEDS:
             s = found.steady.get((m, f))
-            if not s or "trace" not in s:
+            if not s or s.trace is None:
                 continue
-            tr = s["trace"]
-            rest = s.get("trace_rest", {})
+            tr = s.trace
+            rest = s.trace_rest or {}
             layout = Layout.of(tr)
             t = np.array(tr["t"])
             turns = abs(tr["phi"][-1] - tr["phi"][0]) / (2 * np.pi)

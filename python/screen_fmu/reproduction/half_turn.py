@@ -43,7 +43,7 @@ def section(ctx):
             for resistance in (False, True):
                 r = ctx.results.get(key(half_turn_spec(m, f, resistance)))
                 if r:
-                    found[(m, f, resistance)] = r["M_min"]
+                    found[(m, f, resistance)] = r.M_min
     ctx.found.half_turn = found
     if ctx.reduced:
         ctx.found.half_turn_pair = pair(ctx, found[(11.0, 0.4, True)])

@@ -22,7 +22,7 @@ MU_STEP = 1e-4  # and has mu·(1 + i·MU_STEP)
 MAXIMA = ("x_start", "y_start", "alpha_start", "x_coast", "y_coast", "alpha_coast")
 QUANTITIES = MAXIMA + ("t_coast",)
 STEADY = ("A_x", "A_y")  # the steady amplitudes before the switch-off
-# each quantity's name in a transient case's result
+# each quantity's field in a transient case's result (`cases.TransientResult`)
 RESULT = dict(zip(QUANTITIES, TRANSIENT_QUANTITIES)) | {q: q for q in STEADY}
 
 # One parameter at a time: its name, the range a designer would consider, and the two moves at
@@ -70,14 +70,15 @@ def stats(results, m_n, feed, members, move=None, quantities=QUANTITIES):
     """Mean and standard deviation of each quantity over the ensemble `members`."""
     rs = [results[key(spec(m_n, feed, i, move))] for i in members]
     return {
-        q: (statistics.fmean(r[RESULT[q]] for r in rs), statistics.pstdev(r[RESULT[q]] for r in rs)) for q in quantities
+        q: (statistics.fmean(getattr(r, RESULT[q]) for r in rs), statistics.pstdev(getattr(r, RESULT[q]) for r in rs))
+        for q in quantities
     }
 
 
 def spread(results, m_n, feed, members, move=None):
     """The range (largest less smallest) of each quantity over the ensemble `members`."""
     rs = [results[key(spec(m_n, feed, i, move))] for i in members]
-    return {q: max(r[RESULT[q]] for r in rs) - min(r[RESULT[q]] for r in rs) for q in QUANTITIES}
+    return {q: max(getattr(r, RESULT[q]) for r in rs) - min(getattr(r, RESULT[q]) for r in rs) for q in QUANTITIES}
 
 
 def unit(q):

@@ -48,15 +48,15 @@ def headline(results, mod):
     for m, f in HEAD_STEADY:
         r = results.get(key(steady_spec(m, f, stop=12.0, mod=mod)))
         tag = f"{m:.0f}/{f:g}"
-        out[f"A_x {tag}"] = r and r["A_x"]
-        out[f"A_y {tag}"] = r and r["A_y"]
+        out[f"A_x {tag}"] = r and r.A_x
+        out[f"A_y {tag}"] = r and r.A_y
         if f > 0.01:
-            out[f"v {tag}"] = r and r["v_transport"]
+            out[f"v {tag}"] = r and r.v_transport
     for m, f in HEAD_COAST:
         rs = [results.get(key(transient_spec(m, f, t, mod=mod))) for t in SENS_T_OFFS]
-        out[f"T {m:.0f}/{f:g}"] = float(np.mean([r["coasting_time"] for r in rs])) if all(rs) else None
+        out[f"T {m:.0f}/{f:g}"] = float(np.mean([r.coasting_time for r in rs])) if all(rs) else None
     r = results.get(key(half_turn_spec(11.0, 0.001, False, mod=mod)))
-    out["M½ 11/0.001"] = r and r["M_min"]
+    out["M½ 11/0.001"] = r and r.M_min
     return out
 
 

@@ -40,13 +40,13 @@ def section(ctx):
     L.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for (m, f), s in sorted(found.items()):
         ax, ay, v = (paper.value(m, f, q) for q in ("A_x", "A_y", "v"))
-        vw = [w["v_transport"] for w in s["windows"]]
+        vw = [w.v_transport for w in s.windows]
         L.append(
-            f"| {m:.0f} | {f:g} | {ax:.4f} | {s['A_x']:.5f} | {pct(rel(s['A_x'], ax))} | {ay:.4f} | "
-            f"{s['A_y']:.5f} | {pct(rel(s['A_y'], ay))} | {s['k_p']:.2f} | {abs(s['omega']):.2f} | "
-            f"{fmt(v, 3) if v else '–'} | {s['v_transport']:.3f} | {min(vw):.3f} – {max(vw):.3f} |"
+            f"| {m:.0f} | {f:g} | {ax:.4f} | {s.A_x:.5f} | {pct(rel(s.A_x, ax))} | {ay:.4f} | "
+            f"{s.A_y:.5f} | {pct(rel(s.A_y, ay))} | {s.k_p:.2f} | {abs(s.omega):.2f} | "
+            f"{fmt(v, 3) if v else '–'} | {s.v_transport:.3f} | {min(vw):.3f} – {max(vw):.3f} |"
         )
-    amp = [abs(rel(s[q], paper.value(*k, q))) for k, s in found.items() for q in ("A_x", "A_y")]
+    amp = [abs(rel(getattr(s, q), paper.value(*k, q))) for k, s in found.items() for q in ("A_x", "A_y")]
     if amp:
         L.append("")
         L.append(f"Largest amplitude difference: {100 * max(amp):.1f} % (the paper gives two significant digits).")
@@ -57,6 +57,6 @@ def section(ctx):
 def stroke_kind(s):
     """single-stroke: the sieve load repeats every revolution; double-stroke: every two;
     irregular: neither (differences above half the mean load)."""
-    if min(s["d1"], s["d2"]) > 0.5:
+    if min(s.d1, s.d2) > 0.5:
         return "irregular"
-    return "double-stroke" if s["d2"] < 0.7 * s["d1"] else "single-stroke"
+    return "double-stroke" if s.d2 < 0.7 * s.d1 else "single-stroke"

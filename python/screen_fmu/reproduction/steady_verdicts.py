@@ -17,8 +17,8 @@ def verdicts(found):
     parts = []
     for m in paper.UNBALANCES:
         if (m, 0.001) in st and (m, 0.4) in st:
-            rx = 1 - st[(m, 0.4)]["A_x"] / st[(m, 0.001)]["A_x"]
-            ry = 1 - st[(m, 0.4)]["A_y"] / st[(m, 0.001)]["A_y"]
+            rx = 1 - st[(m, 0.4)].A_x / st[(m, 0.001)].A_x
+            ry = 1 - st[(m, 0.4)].A_y / st[(m, 0.001)].A_y
             red[m] = max(rx, ry)
             px = 1 - paper.value(m, 0.4, "A_x") / paper.value(m, 0.001, "A_x")
             py = 1 - paper.value(m, 0.4, "A_y") / paper.value(m, 0.001, "A_y")
@@ -39,13 +39,13 @@ def verdicts(found):
     for m in paper.UNBALANCES:
         ds = [(f, st[(m, f)]) for f in paper.FEEDS[1:] if (m, f) in st]
         if len(ds) >= 2:
-            d1s = ", ".join(f"{s['d1']:.2f}" for _, s in ds)
-            d2s = ", ".join(f"{s['d2']:.2f}" for _, s in ds)
-            kp = ", ".join(f"{s['k_p']:.2f}" for _, s in ds)
+            d1s = ", ".join(f"{s.d1:.2f}" for _, s in ds)
+            d2s = ", ".join(f"{s.d2:.2f}" for _, s in ds)
+            kp = ", ".join(f"{s.k_p:.2f}" for _, s in ds)
             kinds = [stroke_kind(s) for _, s in ds]
             heavy = kinds[-1]
             want = "single-stroke" if m < 15 else "double-stroke"
-            regular = min(ds[-1][1]["d1"], ds[-1][1]["d2"]) < min(ds[0][1]["d1"], ds[0][1]["d2"])
+            regular = min(ds[-1][1].d1, ds[-1][1].d2) < min(ds[0][1].d1, ds[0][1].d2)
             trend.append((m, regular, heavy == want))
             parts.append(
                 f"{m:.0f} kg (k_p {kp} for feed 10–40 %): revolution-to-revolution difference of the sieve "
@@ -63,9 +63,9 @@ def verdicts(found):
     # 7: transport velocity: at 3.2 rises above 0.1 of feed; at 5.4 first rises, then halves
     parts, checks7 = [], {}
     for m in paper.UNBALANCES:
-        vs = {f: st[(m, f)]["v_transport"] for f in paper.FEEDS[1:] if (m, f) in st}
+        vs = {f: st[(m, f)].v_transport for f in paper.FEEDS[1:] if (m, f) in st}
         if len(vs) == 4:
-            sc = {f: np.ptp([w["v_transport"] for w in st[(m, f)]["windows"]]) for f in vs}
+            sc = {f: np.ptp([w.v_transport for w in st[(m, f)].windows]) for f in vs}
             parts.append(
                 f"{m:.0f} kg: v = "
                 + ", ".join(f"{vs[f]:.3f}" for f in vs)

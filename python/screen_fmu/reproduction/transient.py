@@ -42,7 +42,7 @@ def ensemble(ctx, m, f):
         return None
     out = {}
     for q in QUANTITIES:
-        v = np.array([r[q] for r in rs])
+        v = np.array([getattr(r, q) for r in rs])
         out[q] = {
             "mean": float(v.mean()),
             "std": float(v.std(ddof=1)) if len(v) > 1 else 0.0,
@@ -50,7 +50,7 @@ def ensemble(ctx, m, f):
             "max": float(v.max()),
             "n": len(v),
         }
-    out["trace"] = next((r["trace"] for r in rs if "trace" in r), None)
+    out["trace"] = next((r.trace for r in rs if r.trace is not None), None)
     return out
 
 
