@@ -52,6 +52,8 @@ class Runner:
                 self.cached += 1
             else:
                 todo.append(s)
+        if not todo:
+            return self.results
         todo.sort(key=lambda s: ORDER.get(s["kind"], len(ORDER)))
         with tqdm(total=len(todo), desc=desc, unit="case", file=sys.stderr, disable=not todo) as bar:
             tasks = cases.tasks(todo)

@@ -15,10 +15,14 @@ from screen_fmu import master, slave
 from screen_fmu.pair import open_pair
 from screen_fmu.reproduction.cosim import STEPS, case_of, cosimulate, drive_sense
 from screen_fmu.slave import Slave
-from screen_fmu.summary import Steady, Summary, row_at
+from screen_fmu.summary import WINDOW, Steady, Summary, row_at
 
-# the steady window [10, 12] s, sampled every fine step for the feed's load on the sieve
-STEADY_FINE = (10.0, 10.5, 11.0, 11.5)
+# the steady window [10, 12] s (WINDOW before STEADY_END), sampled every fine step for the
+# feed's load on the sieve
+STEADY_END = 12.0
+STEADY_FINE = tuple(STEADY_END - WINDOW + 0.5 * k for k in range(4))
+# a half-turn trial's time to lift the unbalance over the top, s
+HALF_TURN_TIME = 10.0
 # how long a transient may coast after its switch-off before it is cut short
 COASTING = 120.0
 
@@ -76,19 +80,19 @@ class HalfTurnResult:
 def steady_case(spec, fmu):
     """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
     `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
-    stop = float(spec.get("stop", 12.0))
+    stop = float(spec.get("stop", STEADY_END))
     case = case_of(spec, fmu, stop, fine_from=STEADY_FINE)
     columns = column_outputs(case.screen_path()) if spec.get("trace") else []
     record = cosimulate(case, extra=["F_sieve"] + columns)
     names, arr = record.names, record.array()
     t = arr[:, 0]
     parameters = case.screen_parameters()
-    ends = np.arange(12.0, stop + 1e-9, 2.0)
+    ends = np.arange(STEADY_END, stop + 1e-9, WINDOW)
     windows = tuple(Steady.at(record, row_at(record, end), parameters) for end in ends)
-    sel = (t >= 10.0 - 1e-9) & (t <= 12.0 + 1e-9)
+    sel = (t >= STEADY_END - WINDOW - 1e-9) & (t <= STEADY_END + 1e-9)
     traced = {}
     if spec.get("trace"):
-        keep = (t >= 12.0 - 0.3) & (t <= 12.0 + 1e-9)
+        keep = (t >= STEADY_END - 0.3) & (t <= STEADY_END + 1e-9)
         traced["trace"] = {
             n: arr[keep, names.index(n)].tolist() for n in ("t", "x", "y", "alpha", "phi", "F_sieve", *columns)
         }
@@ -174,7 +178,7 @@ def half_turn_trial(fmu, spec, moment, sense):
     10 s? Stops as soon as omega reverses (or the constant resistance M_r holds the rotor):
     with a constant moment no later swing gets further. Looked at every spec["step"] (default
     STEPS.step): Table 3's moments are the same at 1 ms (docs/performance.md)."""
-    case = case_of(spec, fmu, 10.0)
+    case = case_of(spec, fmu, HALF_TURN_TIME)
     screen = Slave(case.screen_path(), "screen", case.machine.values())
     beta = case.screen_parameters()["beta"]
 
@@ -199,7 +203,7 @@ def half_turn_trial(fmu, spec, moment, sense):
         # a constant moment couples nothing: the step only sets how often the outcome is looked
         # at (a rotor held by M_r stays held, so a late look changes nothing)
         step = float(spec.get("step", STEPS.step))
-        record = master.run(screen, lambda t, omega: sense * moment, 10.0, step, stop_when=decided)
+        record = master.run(screen, lambda t, omega: sense * moment, HALF_TURN_TIME, step, stop_when=decided)
     finally:
         screen.close()
     return bool(over_the_top({"phi": record.rows[-1][record.names.index("phi")]}))
@@ -207,7 +211,7 @@ def half_turn_trial(fmu, spec, moment, sense):
 
 def half_turn_case(spec, fmu):
     """The minimal constant moment for the first half-turn, by bisection to `tol` N·m."""
-    case = case_of(spec, fmu, 10.0)
+    case = case_of(spec, fmu, HALF_TURN_TIME)
     p, sense = case.screen_parameters(), drive_sense(case)
     weight = p["m_n"] * p["g"] * p["e"]  # the unbalance's static moment arm times its weight
     tol = float(spec.get("tol", 0.01))
@@ -229,7 +233,7 @@ def half_turn_case(spec, fmu):
 
 
 def half_turn_trial_case(spec, fmu):
-    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(case_of(spec, fmu, 10.0)))
+    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(case_of(spec, fmu, HALF_TURN_TIME)))
 
 
 KINDS = {

@@ -33,7 +33,7 @@ from screen_fmu.command_line import checkout_with_cargo, parser
 from screen_fmu.pair import open_pair
 from screen_fmu.paths import fmu_path
 from screen_fmu.slave import start_values
-from screen_fmu.summary import Summary
+from screen_fmu.summary import WINDOW, Summary
 
 COLUMNS = [
     ("omega", "{:.3f}"),
@@ -86,9 +86,9 @@ def sampling(motor, feed, t_off):
         out = monolithic_output(motor, "--feed", str(feed), "--stop", str(t_off), "--sample", str(sample))
         rows = list(csv.reader(io.StringIO(out)))
         record = master.Record(rows[0], [[float(v) for v in r] for r in rows[1:]])
-        s = measure.steady(record, 2.0)
+        s = measure.steady(record, WINDOW)
         t = record.column("t")
-        sel = t >= t_off - 2.0 - 1e-9
+        sel = t >= t_off - WINDOW - 1e-9
         a = np.sort(measure.amplitudes_per_revolution(t[sel], record.column("phi")[sel], record.column("y")[sel]))
         cut = int(np.argmax(np.diff(a))) + 1
         groups = [f"{g.mean():.6f} ({len(g)})" for g in (a[:cut], a[cut:])]

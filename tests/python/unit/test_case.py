@@ -73,7 +73,8 @@ def test_the_motors_start_values_go_to_the_supply_and_the_drive():
     assert c.motor_values() == {"drive_model": 1, "t_off": 20.0, "M_k": 60.0}
     s = DEFAULT.with_screen({"m_n": 20.0, "feed_ratio": 0.3, "beta": 0.25})
     assert (s.machine.m_n, s.machine.feed, s.machine.parameters) == (20.0, 0.3, {"beta": 0.25})
-    assert s.screen_values() == {"m_n": 20.0, "feed_ratio": 0.3, "t_since": None, "beta": 0.25}
+    assert s.screen_values() == {"m_n": 20.0, "feed_ratio": 0.3, "beta": 0.25}
+    assert replace(s, supply=Supply(t_off=12.0)).screen_values()["t_since"] == 12.0
 
 
 def test_the_schedule_is_fine_from_the_start_each_switching_and_the_steps_own_instants():
