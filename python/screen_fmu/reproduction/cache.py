@@ -1,6 +1,7 @@
 """Running the cases on Dask, each at most once, cached on disk by case and the FMUs' hashes."""
 
 import hashlib
+import os
 import pickle
 import shutil
 import sys
@@ -30,6 +31,17 @@ class Runner:
         self.results = {}
         self.ran = 0
         self.cached = 0
+        self._defaults = None
+
+    def defaults(self):
+        """The FMUs' start values (screen, motor) the cases' factors apply to: read here from
+        local FMUs, or by a worker of a remote cluster from the FMUs it was given."""
+        if self._defaults is None:
+            if all(isinstance(f, str | os.PathLike) for f in self.fmu_ref):
+                self._defaults = cases.defaults(*self.fmu_ref)
+            else:
+                self._defaults = self.client.submit(cases.defaults, *self.fmu_ref, pure=False).result()
+        return self._defaults
 
     def _path(self, k):
         return self.cache_dir / (hashlib.sha256((RESULTS_FORM + self.fmu_sha + k).encode()).hexdigest()[:24] + ".pkl")
@@ -56,8 +68,12 @@ class Runner:
             return self.results
         todo.sort(key=lambda s: ORDER.get(s["kind"], len(ORDER)))
         with tqdm(total=len(todo), desc=desc, unit="case", file=sys.stderr, disable=not todo) as bar:
-            tasks = cases.tasks(todo)
-            futures = {self.client.submit(cases.run_tasks, t, self.fmu_ref, pure=False): t for t in tasks}
+            defaults = self.defaults()
+            groups = cases.tasks(todo)
+            futures = {}
+            for group in groups:
+                tasks = [cases.task_of(s, defaults) for s in group]
+                futures[self.client.submit(cases.run_tasks, tasks, self.fmu_ref, pure=False)] = group
             for fut in as_completed(futures):
                 for s, result in zip(futures[fut], fut.result()):
                     k = key(s)

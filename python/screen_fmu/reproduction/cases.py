@@ -12,9 +12,10 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 
 from screen_fmu import master, slave
+from screen_fmu.case import Case
 from screen_fmu.pair import open_pair
-from screen_fmu.reproduction.cosim import STEPS, case_of, cosimulate, drive_sense
-from screen_fmu.slave import Slave
+from screen_fmu.reproduction.cosim import STEPS, case_of, cosimulate, drive_sense, fmu_file
+from screen_fmu.slave import Slave, start_values
 from screen_fmu.summary import WINDOW, Steady, Summary, row_at
 
 # the steady window [10, 12] s (WINDOW before STEADY_END), sampled every fine step for the
@@ -77,21 +78,20 @@ class HalfTurnResult:
     trials: int
 
 
-def steady_case(spec, fmu):
+def steady_case(task):
     """Steady state (docs/model.md): 12 s from rest, measured over [10, 12] s; the run goes on to
-    `spec["stop"]` so that the later 2-s windows give the window-to-window scatter."""
-    stop = float(spec.get("stop", STEADY_END))
-    case = case_of(spec, fmu, stop, fine_from=STEADY_FINE)
-    columns = column_outputs(case.screen_path()) if spec.get("trace") else []
+    the case's stop so that the later 2-s windows give the window-to-window scatter."""
+    case = task.case
+    columns = column_outputs(case.screen_path()) if task.trace else []
     record = cosimulate(case, extra=["F_sieve"] + columns)
     names, arr = record.names, record.array()
     t = arr[:, 0]
     parameters = case.screen_parameters()
-    ends = np.arange(STEADY_END, stop + 1e-9, WINDOW)
+    ends = np.arange(STEADY_END, case.stop + 1e-9, WINDOW)
     windows = tuple(Steady.at(record, row_at(record, end), parameters) for end in ends)
     sel = (t >= STEADY_END - WINDOW - 1e-9) & (t <= STEADY_END + 1e-9)
     traced = {}
-    if spec.get("trace"):
+    if task.trace:
         keep = (t >= STEADY_END - 0.3) & (t <= STEADY_END + 1e-9)
         traced["trace"] = {
             n: arr[keep, names.index(n)].tolist() for n in ("t", "x", "y", "alpha", "phi", "F_sieve", *columns)
@@ -125,11 +125,11 @@ def stroke_measures(arr, names):
     return {"d1": d1, "d2": d2, "flight_share": flight}
 
 
-def transient_case(spec, fmu):
+def transient_case(task):
     """Start-up from rest, supply off at t_off, coasting to the first reversal of omega; the
     start-up maxima as the screen reads them at t_off, the coasting maxima at the end, and the
     steady amplitudes over the 2 s before t_off."""
-    return transient_cases([spec], fmu)[0]
+    return transient_cases([task])[0]
 
 
 def start_up(spec):
@@ -137,17 +137,17 @@ def start_up(spec):
     return json.dumps({k: v for k, v in spec.items() if k not in ("t_off", "trace")}, sort_keys=True)
 
 
-def transient_cases(specs, fmu):
+def transient_cases(tasks):
     """Transients of one start-up (`start_up`) from one run: the co-simulation switched off
     last goes from rest, and at the communication point before each earlier switch-off it is
     saved, switched off there (the motor's t_off and the screen's t_since are tunable), run to
     the end of its coasting and taken back. Each run has the communication points it has on its
     own (`Pair.points`; `Cosimulation.reschedule` checks those run so far), so a case gives
-    bit for bit what it gives alone. The results in the order of `specs`."""
-    assert len({start_up(s) for s in specs}) == 1, "one start-up"
-    t_offs = sorted({float(s["t_off"]) for s in specs})
+    bit for bit what it gives alone. The results in the order of `tasks`."""
+    t_offs = sorted({t.case.t_off for t in tasks})
+    last = next(t.case for t in tasks if t.case.t_off == t_offs[-1])
+    assert all(replace(t.case, supply=last.supply, stop=last.stop) == last for t in tasks), "one start-up"
     records = {}
-    last = case_of(specs[0], fmu, t_offs[-1] + COASTING, t_offs[-1])
     with open_pair(last) as pair:
         run = pair.cosimulation()
         for t_off in t_offs[:-1]:
@@ -162,23 +162,23 @@ def transient_cases(specs, fmu):
             run.free(saved)
         records[t_offs[-1]] = run.go(stop_when_reversed_after=t_offs[-1])
     parameters = last.screen_parameters()
-    return [transient_result(s, records[float(s["t_off"])], parameters) for s in specs]
+    return [transient_result(t, records[t.case.t_off], parameters) for t in tasks]
 
 
-def transient_result(spec, record, parameters):
+def transient_result(task, record, parameters):
     """A transient's figures (`transient_case`) from its record and the screen's parameters."""
-    s = Summary.of(record, float(spec["t_off"]), parameters)
+    s = Summary.of(record, task.case.t_off, parameters)
     maxima = {f"{q}_{phase}": v for phase in ("start_up", "coasting") for q, v in asdict(getattr(s, phase)).items()}
-    trace = {"t": record.column("t").tolist(), "omega": record.column("omega").tolist()} if spec.get("trace") else None
+    trace = {"t": record.column("t").tolist(), "omega": record.column("omega").tolist()} if task.trace else None
     return TransientResult(s.steady.A_x, s.steady.A_y, **maxima, coasting_time=s.coasting_time, trace=trace)
 
 
-def half_turn_trial(fmu, spec, moment, sense):
+def half_turn_trial(task, moment, sense):
     """Does a constant moment (of the drive's sense) lift the unbalance over the top within
     10 s? Stops as soon as omega reverses (or the constant resistance M_r holds the rotor):
-    with a constant moment no later swing gets further. Looked at every spec["step"] (default
+    with a constant moment no later swing gets further. Looked at every task.look (default
     STEPS.step): Table 3's moments are the same at 1 ms (docs/performance.md)."""
-    case = case_of(spec, fmu, HALF_TURN_TIME)
+    case = task.case
     screen = Slave(case.screen_path(), "screen", case.machine.values())
     beta = case.screen_parameters()["beta"]
 
@@ -202,38 +202,73 @@ def half_turn_trial(fmu, spec, moment, sense):
     try:
         # a constant moment couples nothing: the step only sets how often the outcome is looked
         # at (a rotor held by M_r stays held, so a late look changes nothing)
-        step = float(spec.get("step", STEPS.step))
-        record = master.run(screen, lambda t, omega: sense * moment, HALF_TURN_TIME, step, stop_when=decided)
+        record = master.run(screen, lambda t, omega: sense * moment, HALF_TURN_TIME, task.look, stop_when=decided)
     finally:
         screen.close()
     return bool(over_the_top({"phi": record.rows[-1][record.names.index("phi")]}))
 
 
-def half_turn_case(spec, fmu):
+def half_turn_case(task):
     """The minimal constant moment for the first half-turn, by bisection to `tol` N·m."""
-    case = case_of(spec, fmu, HALF_TURN_TIME)
+    case = task.case
     p, sense = case.screen_parameters(), drive_sense(case)
     weight = p["m_n"] * p["g"] * p["e"]  # the unbalance's static moment arm times its weight
-    tol = float(spec.get("tol", 0.01))
-    lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(spec.get("params", {}).get("M_r", 0.0)) + 0.5
+    lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(case.machine.parameters.get("M_r", 0.0)) + 0.5
     trials = 0
-    if "bracket" in spec:
-        lo, hi = spec["bracket"]
-    assert not half_turn_trial(fmu, spec, lo, sense), "lower bracket lifts the unbalance"
-    assert half_turn_trial(fmu, spec, hi, sense), "upper bracket does not lift the unbalance"
+    if task.bracket is not None:
+        lo, hi = task.bracket
+    assert not half_turn_trial(task, lo, sense), "lower bracket lifts the unbalance"
+    assert half_turn_trial(task, hi, sense), "upper bracket does not lift the unbalance"
     trials += 2
-    while hi - lo > tol:
+    while hi - lo > task.tol:
         mid = 0.5 * (lo + hi)
         trials += 1
-        if half_turn_trial(fmu, spec, mid, sense):
+        if half_turn_trial(task, mid, sense):
             hi = mid
         else:
             lo = mid
     return HalfTurnResult(float(hi), float(lo), trials)
 
 
-def half_turn_trial_case(spec, fmu):
-    return half_turn_trial(fmu, spec, float(spec["moment"]), drive_sense(case_of(spec, fmu, HALF_TURN_TIME)))
+def half_turn_trial_case(task):
+    return half_turn_trial(task, task.moment, drive_sense(task.case))
+
+
+@dataclass(frozen=True)
+class Task:
+    """One case of the reproduction as a worker runs it: its kind (a key of KINDS), its
+    `case.Case` (the FMUs the worker's own files) and the options of its kind: the traces
+    kept for the figures, a half-turn's tolerance and bracket (N·m), a trial's moment, how often
+    a half-turn trial is looked at (s)."""
+
+    kind: str
+    case: Case
+    trace: bool = False
+    tol: float = 0.01
+    bracket: tuple | None = None
+    moment: float | None = None
+    look: float = STEPS.step
+
+
+def task_of(spec, defaults):
+    """The `Task` of a spec (the report's vocabulary: the paper's case m_n, feed and its
+    modifications), with the FMUs' start values `defaults` (screen, motor) for its factors."""
+    kind = spec["kind"]
+    if kind == "steady":
+        case = case_of(spec, defaults, float(spec.get("stop", STEADY_END)), fine_from=STEADY_FINE)
+    elif kind == "transient":
+        case = case_of(spec, defaults, float(spec["t_off"]) + COASTING, float(spec["t_off"]))
+    else:
+        case = case_of(spec, defaults, HALF_TURN_TIME)
+    bracket = tuple(spec["bracket"]) if "bracket" in spec else None
+    moment = float(spec["moment"]) if "moment" in spec else None
+    options = {"tol": float(spec.get("tol", 0.01)), "bracket": bracket, "moment": moment}
+    return Task(kind, case, bool(spec.get("trace")), **options, look=float(spec.get("step", STEPS.step)))
+
+
+def defaults(screen_fmu, motor_fmu):
+    """The FMUs' start values (screen, motor) by name, as plain dicts (paths or bytes)."""
+    return tuple(dict(start_values(fmu_file(f))) for f in (screen_fmu, motor_fmu))
 
 
 KINDS = {
@@ -242,10 +277,6 @@ KINDS = {
     "half_turn": half_turn_case,
     "half_turn_trial": half_turn_trial_case,
 }
-
-
-def run_task(spec, fmu):
-    return KINDS[spec["kind"]](spec, fmu)
 
 
 def tasks(specs):
@@ -257,8 +288,11 @@ def tasks(specs):
     return list(groups.values())
 
 
-def run_tasks(specs, fmu):
-    """The results of one task of `tasks`, in the order of its specs."""
-    if specs[0]["kind"] == "transient":
-        return transient_cases(specs, fmu)
-    return [run_task(s, fmu) for s in specs]
+def run_tasks(tasks, fmu):
+    """The results of one worker's tasks (a group of `tasks`, as `Task`s), in their order, on the
+    FMUs `fmu` (the worker's paths, or their bytes)."""
+    paths = [fmu_file(f) for f in fmu]
+    tasks = [replace(t, case=replace(t.case, fmu=paths[0], motor_fmu=paths[1])) for t in tasks]
+    if tasks[0].kind == "transient":
+        return transient_cases(tasks)
+    return [KINDS[t.kind](t) for t in tasks]

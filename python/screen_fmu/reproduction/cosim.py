@@ -35,30 +35,33 @@ def fmu_file(fmu):
     return _FMU_FILES[key]
 
 
-def screen_values(spec, screen_fmu):
-    """Screen start values of a spec: the paper's case and any overridden parameters."""
+def screen_values(spec, screen):
+    """Screen start values of a spec: the paper's case and any overridden parameters (factors
+    on the screen's start values `screen`)."""
     start = paper.screen_start(spec["m_n"], spec["feed"])
     start.update(spec.get("params", {}))
     for name, factor in spec.get("scale", {}).items():
-        start[name] = start.get(name, start_values(screen_fmu)[name]) * factor
+        start[name] = start.get(name, screen[name]) * factor
     return start
 
 
-def drive_values(spec, motor_fmu, t_off):
+def drive_values(spec, motor, t_off):
     """Motor start values of a spec: the Kloss drive switched off at `t_off`, factors on the
-    drive's defaults ("drive_scale") and overridden values ("drive", e.g. its switch-on t_on)."""
-    scaled = {name: start_values(motor_fmu)[name] * f for name, f in spec.get("drive_scale", {}).items()}
+    drive's start values `motor` ("drive_scale") and overridden values ("drive", e.g. its
+    switch-on t_on)."""
+    scaled = {name: motor[name] * f for name, f in spec.get("drive_scale", {}).items()}
     return {"drive_model": DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.get("drive", {})}
 
 
-def case_of(spec, fmus, stop, t_off=None, fine_from=()):
-    """The `Case` of a spec: run to `stop`, the supply off at `t_off` (default: at the stop, from
-    when the screen's `*_max_since` count), the fine step also from the instants `fine_from`, on
-    the FMUs `fmus` (paths or bytes)."""
-    screen_fmu, motor_fmu = (fmu_file(f) for f in fmus)
+def case_of(spec, defaults, stop, t_off=None, fine_from=()):
+    """The `Case` of a spec with the FMUs' start values `defaults` (screen, motor): run to
+    `stop`, the supply off at `t_off` (default: at the stop, from when the screen's
+    `*_max_since` count), the fine step also from the instants `fine_from`; on the packaged FMUs
+    until a worker gives it its own files."""
+    screen, motor = defaults
     t_off = stop if t_off is None else t_off
-    case = Case(steps=replace(STEPS, fine_from=tuple(fine_from)), stop=stop, fmu=screen_fmu, motor_fmu=motor_fmu)
-    return case.with_screen(screen_values(spec, screen_fmu)).with_motor(drive_values(spec, motor_fmu, t_off))
+    case = Case(steps=replace(STEPS, fine_from=tuple(fine_from)), stop=stop)
+    return case.with_screen(screen_values(spec, screen)).with_motor(drive_values(spec, motor, t_off))
 
 
 def drive_sense(case):

@@ -103,3 +103,23 @@ def test_the_stroke_kind_of_a_steady_case():
     irregular = replace(single, d1=0.8, d2=0.9)
     kinds = [steady.stroke_kind(s) for s in (single, double, irregular)]
     assert kinds == ["single-stroke", "double-stroke", "irregular"]
+
+
+DEFAULTS = ({"mu": 0.4, "J_rotor": 0.09, "beta": 0.26}, {"M_k": 50.0, "s_k": 0.2, "sense": -1})
+
+
+def test_a_spec_is_a_case_on_the_reproductions_step_program():
+    move = {"scale": {"mu": 1.0002}, "drive": {"t_on": 0.002}, "drive_scale": {"M_k": 0.7}, "params": {"d0": 0.3}}
+    task = cases.task_of(transient_spec(11.0, 0.4, 15.25, mod=move, trace=True), DEFAULTS)
+    c = task.case
+    assert (task.kind, task.trace) == ("transient", True)
+    assert (c.supply.t_on, c.supply.t_off, c.stop) == (0.002, 15.25, 15.25 + cases.COASTING)
+    assert c.drive.model == "kloss" and c.drive.parameters == {"M_k": 50.0 * 0.7}
+    assert c.machine.parameters == {"d0": 0.3, "mu": 0.4 * 1.0002}
+    assert (c.machine.m_n, c.machine.feed) == (11.0, 0.4)
+    assert not c.steps.fine_run_up, "the reproduction keeps its fine windows only"
+    steady_case = cases.task_of(steady_spec(20.0, 0.1), DEFAULTS).case
+    assert steady_case.steps.fine_from == STEADY_FINE and steady_case.stop == 20.0
+    assert steady_case.supply.t_off == steady_case.stop, "switched off at the stop"
+    trial = cases.task_of({"kind": "half_turn_trial", "m_n": 11.0, "feed": 0.001, "moment": 8.5}, DEFAULTS)
+    assert (trial.moment, trial.case.stop, trial.look) == (8.5, cases.HALF_TURN_TIME, cases.STEPS.step)
