@@ -12,6 +12,9 @@ import numpy as np
 from screen_fmu import measure
 
 DIRECTIONS = ("x", "y", "alpha")
+PHASES = ("start_up", "coasting")
+# the maxima's names in `Summary.flat` (x_start_up … alpha_coasting)
+MAXIMA = tuple(f"{q}_{phase}" for phase in PHASES for q in DIRECTIONS)
 WINDOW = 2.0  # s: the screen's steady measures are over the last WINDOW seconds
 RUN_UP = 0.95  # the run-up ends at this share of the synchronous speed
 
@@ -144,7 +147,7 @@ class Summary:
         (None for a figure the run did not measure)."""
         steady = asdict(self.steady) if self.steady else dict.fromkeys(f.name for f in fields(Steady))
         out = dict(steady)
-        for phase in ("start_up", "coasting"):
+        for phase in PHASES:
             maxima = getattr(self, phase)
             out |= {f"{q}_{phase}": getattr(maxima, q) if maxima else None for q in DIRECTIONS}
         out["coasting_time"] = self.coasting_time
@@ -162,7 +165,8 @@ class Summary:
                 f"{window}: A_x = {s.A_x:.5f} m  A_y = {s.A_y:.5f} m  "
                 f"omega = {s.omega:.2f} rad/s  k_p = {s.k_p:.2f}  v_transport = {s.v_transport:.3f} m/s"
             ]
-        for label, phase in (("start-up", "start_up"), ("coasting", "coasting")):
+        for phase in PHASES:
+            label = phase.replace("_", "-")
             m = getattr(self, phase)
             if m is None:
                 lines.append(f"{label} maxima: none: {missing[phase]}")

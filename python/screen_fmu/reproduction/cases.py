@@ -16,7 +16,7 @@ from screen_fmu.case import Case
 from screen_fmu.pair import open_pair
 from screen_fmu.reproduction.cosim import STEPS, case_of, cosimulate, drive_sense, fmu_file
 from screen_fmu.slave import Slave, start_values
-from screen_fmu.summary import WINDOW, Steady, Summary, row_at
+from screen_fmu.summary import PHASES, WINDOW, Steady, Summary, row_at
 
 # the steady window [10, 12] s (WINDOW before STEADY_END), sampled every fine step for the
 # feed's load on the sieve
@@ -168,7 +168,7 @@ def transient_cases(tasks):
 def transient_result(task, record, parameters):
     """A transient's figures (`transient_case`) from its record and the screen's parameters."""
     s = Summary.of(record, task.case.t_off, parameters)
-    maxima = {f"{q}_{phase}": v for phase in ("start_up", "coasting") for q, v in asdict(getattr(s, phase)).items()}
+    maxima = {f"{q}_{phase}": v for phase in PHASES for q, v in asdict(getattr(s, phase)).items()}
     trace = {"t": record.column("t").tolist(), "omega": record.column("omega").tolist()} if task.trace else None
     return TransientResult(s.steady.A_x, s.steady.A_y, **maxima, coasting_time=s.coasting_time, trace=trace)
 

@@ -33,20 +33,10 @@ from screen_fmu.command_line import checkout_with_cargo, parser
 from screen_fmu.pair import open_pair
 from screen_fmu.paths import fmu_path
 from screen_fmu.slave import start_values
-from screen_fmu.summary import WINDOW, Summary
+from screen_fmu.summary import MAXIMA, WINDOW, Summary
 
-COLUMNS = [
-    ("omega", "{:.3f}"),
-    ("A_x", "{:.5f}"),
-    ("A_y", "{:.5f}"),
-    ("x_start_up", "{:.5f}"),
-    ("y_start_up", "{:.5f}"),
-    ("alpha_start_up", "{:.5f}"),
-    ("x_coasting", "{:.5f}"),
-    ("y_coasting", "{:.5f}"),
-    ("alpha_coasting", "{:.5f}"),
-    ("coasting_time", "{:.2f}"),
-]
+# The summary figures of the table (`Summary.flat`'s names) with their formats.
+COLUMNS = [("omega", "{:.3f}"), *((q, "{:.5f}") for q in ("A_x", "A_y", *MAXIMA)), ("coasting_time", "{:.2f}")]
 
 
 def monolithic_output(motor, *options):
