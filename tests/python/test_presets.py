@@ -47,6 +47,6 @@ def test_the_feed_off_the_mass_centre_rocks_the_body(fmu_path, motor_path):
     for feed in (0.001, 0.3):
         for d0 in (0.0, 0.3):
             case = maxima_cases.spec(11.0, feed, 0, {"params": {"d0": d0}})
-            alpha[(feed, d0)] = cases.run_task(case, (fmu_path, motor_path))["alpha_start_up"]
+            alpha[(feed, d0)] = cases.run_task(case, (fmu_path, motor_path)).alpha_start_up
     assert alpha[(0.3, 0.3)] > 1.5 * alpha[(0.3, 0.0)]
     assert alpha[(0.001, 0.3)] == pytest.approx(alpha[(0.001, 0.0)], rel=0.02)

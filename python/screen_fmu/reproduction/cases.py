@@ -288,6 +288,11 @@ def tasks(specs):
     return list(groups.values())
 
 
+def run_task(spec, fmu):
+    """The result of one spec on the FMUs `fmu` (paths), run here."""
+    return run_tasks([task_of(spec, defaults(*fmu))], fmu)[0]
+
+
 def run_tasks(tasks, fmu):
     """The results of one worker's tasks (a group of `tasks`, as `Task`s), in their order, on the
     FMUs `fmu` (the worker's paths, or their bytes)."""
