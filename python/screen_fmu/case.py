@@ -131,6 +131,8 @@ class Case:
 
     def __post_init__(self):
         checks.number("stop", self.stop, "s", positive=True)
+        if self.steps.step > self.stop:
+            raise ScreenFmuError(f"step = {self.steps.step:g} s is longer than stop = {self.stop:g} s")
         record_fits(self.stop, self.steps.step, self.steps.points(self.stop))
 
     def screen_path(self):

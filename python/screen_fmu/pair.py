@@ -85,7 +85,8 @@ class Pair:
         """Pauses at the end of the fine window after the switch-on; if the run-up has not
         ended there, goes on at the fine step to its end (or the switch-off) and from there on
         the schedule's coarse step to the switch-off and the schedule after it."""
-        steps, t_off = self.case.steps, self.case.t_off
+        # to the switch-off, or to the stop if that comes first
+        steps, t_off = self.case.steps, min(self.case.t_off, self.case.stop)
         window_end = self.motor_parameters["t_on"] + steps.fine_for
         target = RUN_UP * synchronous_speed(self.motor_parameters)
         if window_end >= t_off:

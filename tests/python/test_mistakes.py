@@ -126,6 +126,12 @@ def test_libcosims_refusal_leaves_the_process_alive(fmu_path, motor_path):
 # Runs cut short: (the case, texts the summary must hold, texts it must not)
 CUT_SHORT = [
     (
+        "--stop 0.7 (within the run-up, which runs at the fine step: to the stop, not beyond)",
+        replace(DEFAULT, stop=0.7),
+        ["the run stops at 0.7 s, before the switch-off at 15 s", "start-up maxima (to the stop at 0.7 s only"],
+        [],
+    ),
+    (
         "--stop 3 (before the switch-off at 15 s)",
         replace(DEFAULT, stop=3.0),
         [

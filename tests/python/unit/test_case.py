@@ -23,6 +23,7 @@ from screen_fmu.errors import ScreenFmuError
         (lambda: Case(stop=0.0), ["stop = 0.0 s", "greater than 0"]),
         (lambda: Case(stop=-1.0), ["stop = -1.0 s"]),
         (lambda: Case(stop="ten"), ["stop = 'ten'", "not a number"]),
+        (lambda: Case(stop=0.001), ["step = 0.01 s is longer than stop = 0.001 s"]),
         (lambda: Drive("foo"), ["drive model 'foo'", "kloss, dq, double-cage"]),
         (lambda: Drive("klos"), ["'klos'", "did you mean 'kloss'?"]),
         (lambda: Supply(t_off=math.inf), ["t_off = inf s", "finite"]),
