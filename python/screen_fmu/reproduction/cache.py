@@ -43,8 +43,9 @@ class Runner:
                 self._defaults = self.client.submit(cases.defaults, *self.fmu_ref, pure=False).result()
         return self._defaults
 
-    def _path(self, k):
-        return self.cache_dir / (hashlib.sha256((RESULTS_FORM + self.fmu_sha + k).encode()).hexdigest()[:24] + ".pkl")
+    def _path(self, spec):
+        text = RESULTS_FORM + self.fmu_sha + spec.text()
+        return self.cache_dir / (hashlib.sha256(text.encode()).hexdigest()[:24] + ".pkl")
 
     def run(self, specs, desc):
         from distributed import as_completed
@@ -66,7 +67,7 @@ class Runner:
                 todo.append(s)
         if not todo:
             return self.results
-        todo.sort(key=lambda s: ORDER.get(s["kind"], len(ORDER)))
+        todo.sort(key=lambda s: ORDER.get(s.kind, len(ORDER)))
         with tqdm(total=len(todo), desc=desc, unit="case", file=sys.stderr, disable=not todo) as bar:
             defaults = self.defaults()
             groups = cases.tasks(todo)

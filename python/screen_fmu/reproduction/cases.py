@@ -1,11 +1,11 @@
-"""The kinds of case the reproduction runs, each a pure function of a JSON-able spec and the FMUs
-(paths, or their bytes on a remote cluster), run on Dask workers by `run_tasks`, a task of
-`tasks` each. The steady and transient cases are co-simulations (`cosim`); a half-turn trial is
-a constant moment and no drive FMU, looked at every communication step (or a spec's "step").
+"""The kinds of case the reproduction runs, each a pure function of a `Task` (a `case.Case` made
+of a report's `plan.Spec`, `task_of`) and the FMUs (paths, or their bytes on a remote cluster),
+run on Dask workers by `run_tasks`, a group of `tasks` each. The steady and transient cases are
+co-simulations (`cosim`); a half-turn trial is a constant moment and no drive FMU, looked at
+every communication step (a task's `look`).
 Only the feed's flights (and the column figures' traces) are read from samples, taken every
 fine step over the steady window. The figures are `summary.Summary`'s."""
 
-import json
 import math
 from dataclasses import asdict, dataclass, replace
 
@@ -134,7 +134,7 @@ def transient_case(task):
 
 def start_up(spec):
     """What a transient's start-up depends on: its spec but the switch-off time and the trace."""
-    return json.dumps({k: v for k, v in spec.items() if k not in ("t_off", "trace")}, sort_keys=True)
+    return replace(spec, t_off=None, trace=False)
 
 
 def transient_cases(tasks):
@@ -215,8 +215,6 @@ def half_turn_case(task):
     weight = p["m_n"] * p["g"] * p["e"]  # the unbalance's static moment arm times its weight
     lo, hi = 0.6 * weight, 0.85 * weight + 3.0 * float(case.machine.parameters.get("M_r", 0.0)) + 0.5
     trials = 0
-    if task.bracket is not None:
-        lo, hi = task.bracket
     assert not half_turn_trial(task, lo, sense), "lower bracket lifts the unbalance"
     assert half_turn_trial(task, hi, sense), "upper bracket does not lift the unbalance"
     trials += 2
@@ -238,32 +236,27 @@ def half_turn_trial_case(task):
 class Task:
     """One case of the reproduction as a worker runs it: its kind (a key of KINDS), its
     `case.Case` (the FMUs the worker's own files) and the options of its kind: the traces
-    kept for the figures, a half-turn's tolerance and bracket (N·m), a trial's moment, how often
-    a half-turn trial is looked at (s)."""
+    kept for the figures, a trial's moment and a half-turn's tolerance (N·m), how often a
+    half-turn trial is looked at (s)."""
 
     kind: str
     case: Case
     trace: bool = False
-    tol: float = 0.01
-    bracket: tuple | None = None
     moment: float | None = None
+    tol: float = 0.01
     look: float = STEPS.step
 
 
 def task_of(spec, defaults):
-    """The `Task` of a spec (the report's vocabulary: the paper's case m_n, feed and its
-    modifications), with the FMUs' start values `defaults` (screen, motor) for its factors."""
-    kind = spec["kind"]
-    if kind == "steady":
-        case = case_of(spec, defaults, float(spec.get("stop", STEADY_END)), fine_from=STEADY_FINE)
-    elif kind == "transient":
-        case = case_of(spec, defaults, float(spec["t_off"]) + COASTING, float(spec["t_off"]))
+    """The `Task` of a `plan.Spec` (the report's vocabulary: the paper's case m_n, feed and its
+    modification), with the FMUs' start values `defaults` (screen, motor) for its factors."""
+    if spec.kind == "steady":
+        case = case_of(spec, defaults, float(spec.stop or STEADY_END), fine_from=STEADY_FINE)
+    elif spec.kind == "transient":
+        case = case_of(spec, defaults, float(spec.t_off) + COASTING, float(spec.t_off))
     else:
         case = case_of(spec, defaults, HALF_TURN_TIME)
-    bracket = tuple(spec["bracket"]) if "bracket" in spec else None
-    moment = float(spec["moment"]) if "moment" in spec else None
-    options = {"tol": float(spec.get("tol", 0.01)), "bracket": bracket, "moment": moment}
-    return Task(kind, case, bool(spec.get("trace")), **options, look=float(spec.get("step", STEPS.step)))
+    return Task(spec.kind, case, spec.trace, moment=None if spec.moment is None else float(spec.moment))
 
 
 def defaults(screen_fmu, motor_fmu):
@@ -284,7 +277,7 @@ def tasks(specs):
     (`transient_cases`), every other case alone; in the order of the specs."""
     groups = {}
     for i, s in enumerate(specs):
-        groups.setdefault(start_up(s) if s["kind"] == "transient" else i, []).append(s)
+        groups.setdefault(start_up(s) if s.kind == "transient" else i, []).append(s)
     return list(groups.values())
 
 

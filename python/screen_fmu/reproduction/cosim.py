@@ -38,9 +38,9 @@ def fmu_file(fmu):
 def screen_values(spec, screen):
     """Screen start values of a spec: the paper's case and any overridden parameters (factors
     on the screen's start values `screen`)."""
-    start = paper.screen_start(spec["m_n"], spec["feed"])
-    start.update(spec.get("params", {}))
-    for name, factor in spec.get("scale", {}).items():
+    start = paper.screen_start(spec.m_n, spec.feed)
+    start.update(spec.part("params"))
+    for name, factor in spec.part("scale").items():
         start[name] = start.get(name, screen[name]) * factor
     return start
 
@@ -49,8 +49,8 @@ def drive_values(spec, motor, t_off):
     """Motor start values of a spec: the Kloss drive switched off at `t_off`, factors on the
     drive's start values `motor` ("drive_scale") and overridden values ("drive", e.g. its
     switch-on t_on)."""
-    scaled = {name: motor[name] * f for name, f in spec.get("drive_scale", {}).items()}
-    return {"drive_model": DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.get("drive", {})}
+    scaled = {name: motor[name] * f for name, f in spec.part("drive_scale").items()}
+    return {"drive_model": DRIVE_MODELS["kloss"], "t_off": t_off, **scaled, **spec.part("drive")}
 
 
 def case_of(spec, defaults, stop, t_off=None, fine_from=()):

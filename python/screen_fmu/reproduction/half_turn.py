@@ -2,9 +2,11 @@
 that lifts the unbalance over the top from the rest state, without and with the increased
 resistance M_r. On the reduced set, the moment found at 40 % feed is also tried at 0 % feed."""
 
+from dataclasses import replace
+
 from screen_fmu import paper
 from screen_fmu.reproduction.numbers import fmt, pct, rel
-from screen_fmu.reproduction.plan import half_turn_spec, key
+from screen_fmu.reproduction.plan import Spec, half_turn_spec, key
 
 RIGID_BASE = 0.7246  # docs/model.md: the first half-turn's moment on a rigid base, over m_n·g·e
 PAIR_STEP = 0.05  # N·m either side of the 40 % feed's moment, tried at 0 % feed (reduced set)
@@ -19,9 +21,8 @@ def plan(ctx):
 def pair(ctx, m_min):
     """The 40 % feed's moment ± PAIR_STEP tried at 0 % feed: (fails below and succeeds above, text)."""
     m_r = paper.M_R_INCREASED[11.0]
-    trial = {"kind": "half_turn", "m_n": 11.0, "feed": 0.001, "params": {"M_r": m_r}}
-    lo = dict(trial, kind="half_turn_trial", moment=m_min - PAIR_STEP)
-    hi = dict(trial, kind="half_turn_trial", moment=m_min + PAIR_STEP)
+    trial = Spec.of("half_turn_trial", 11.0, 0.001, {"params": {"M_r": m_r}})
+    lo, hi = (replace(trial, moment=m_min + d) for d in (-PAIR_STEP, PAIR_STEP))
     ctx.runner.run([lo, hi], "half-turn at 0 % feed")
     below, above = ctx.results[key(lo)], ctx.results[key(hi)]
     return {

@@ -1,8 +1,8 @@
-"""The cases of the reproduction as JSON-able specs (what `cases.run_task` takes), their keys in
-the results, and the context the report's sections share."""
+"""The cases of the reproduction as the report names them (`Spec`: what `cases.task_of` makes a
+`case.Case` of), their keys in the results, and the context the report's sections share."""
 
 import json
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 
 from screen_fmu import paper
 
@@ -49,40 +49,79 @@ class Context:
         return self.runner.results
 
 
+# The parts of a modification: screen start values, factors on the screen's start values, motor
+# start values, factors on the motor's start values.
+PARTS = ("params", "scale", "drive", "drive_scale")
+
+
+@dataclass(frozen=True)
+class Spec:
+    """A case of the report by what sets it apart: its kind (steady, transient, half_turn,
+    half_turn_trial), the paper's case (m_n, feed), the steady run's stop or the transient's
+    switch-off, a modification (`PARTS`, each as sorted (name, value) pairs; `part` reads one
+    as a dict), whether the figures' traces are kept, a half-turn trial's moment. Hashable: the
+    key of its result; `cases.task_of` makes it the `case.Case` a worker runs."""
+
+    kind: str
+    m_n: float
+    feed: float
+    stop: float | None = None
+    t_off: float | None = None
+    params: tuple = ()
+    scale: tuple = ()
+    drive: tuple = ()
+    drive_scale: tuple = ()
+    trace: bool = False
+    moment: float | None = None
+
+    @classmethod
+    def of(cls, kind, m_n, feed, mod=None, **fields):
+        """The spec with the modification `mod` ({part: {name: value}})."""
+        parts = {part: tuple(sorted(values.items())) for part, values in (mod or {}).items() if values}
+        return cls(kind, m_n, feed, **parts, **fields)
+
+    def part(self, name):
+        return dict(getattr(self, name))
+
+    def mod(self):
+        return {part: self.part(part) for part in PARTS if getattr(self, part)}
+
+    def merged(self, mod):
+        """The spec with each part of `mod` merged into its own (the spec's own values kept, as
+        a half-turn's M_r)."""
+        return replace(self, **{p: tuple(sorted(merged({p: self.part(p)}, mod)[p].items())) for p in mod if mod[p]})
+
+    def text(self):
+        """The spec as canonical JSON (the cache's key)."""
+        given = {k: v for k, v in asdict(self).items() if v is not None and v is not False and v != ()}
+        return json.dumps(given, sort_keys=True)
+
+
 def key(spec):
-    return json.dumps(spec, sort_keys=True)
+    """The key of a spec's result in the runner's results."""
+    return spec
 
 
-def merged(spec, mod):
-    """`spec` with each part of `mod` ("params", "scale", "drive", ...) merged into its own
-    (the spec's own values kept, as a half-turn's M_r)."""
-    out = dict(spec)
-    for part, values in mod.items():
+def merged(mod, more):
+    """The modification `mod` with each part of `more` merged into its own (`mod`'s own values
+    kept)."""
+    out = dict(mod)
+    for part, values in more.items():
         if values:
-            out[part] = {**values, **spec.get(part, {})}
+            out[part] = {**values, **mod.get(part, {})}
     return out
 
 
 def steady_spec(m_n, feed, stop=STEADY_STOP, mod=None, trace=False):
-    s = {"kind": "steady", "m_n": m_n, "feed": feed, "stop": stop, **(mod or {})}
-    if trace:
-        s["trace"] = True
-    return s
+    return Spec.of("steady", m_n, feed, mod, stop=stop, trace=trace)
 
 
 def transient_spec(m_n, feed, t_off, mod=None, trace=False):
-    s = {"kind": "transient", "m_n": m_n, "feed": feed, "t_off": t_off, **(mod or {})}
-    if trace:
-        s["trace"] = True
-    return s
+    return Spec.of("transient", m_n, feed, mod, t_off=t_off, trace=trace)
 
 
 def half_turn_spec(m_n, feed, resistance, mod=None):
-    mod = json.loads(json.dumps(mod or {}))
-    params = dict(mod.pop("params", {}))
+    mod = dict(mod or {})
     if resistance:
-        params["M_r"] = paper.M_R_INCREASED[m_n]
-    s = {"kind": "half_turn", "m_n": m_n, "feed": feed, **mod}
-    if params:
-        s["params"] = params
-    return s
+        mod["params"] = {**mod.get("params", {}), "M_r": paper.M_R_INCREASED[m_n]}
+    return Spec.of("half_turn", m_n, feed, mod)

@@ -3,10 +3,8 @@ the defaults: the cases of the steady, transient and half-turn sections run with
 analysed by those sections and judged by the same verdicts (`conclusions.judged`); the defaults'
 verdicts are those of the section "The paper's conclusions"."""
 
-import json
-
 from screen_fmu.reproduction import conclusions, half_turn, preset, steady, transient
-from screen_fmu.reproduction.plan import Context, key, merged
+from screen_fmu.reproduction.plan import Context, key
 
 SECTIONS = (steady, transient, half_turn)
 
@@ -18,7 +16,7 @@ class Results:
         self.runner, self.mod = runner, mod
 
     def key(self, k):
-        return key(merged(json.loads(k), self.mod))
+        return key(k.merged(self.mod))
 
     def __getitem__(self, k):
         return self.runner.results[self.key(k)]
@@ -38,7 +36,7 @@ class Modified:
         self.results = Results(runner, mod)
 
     def run(self, specs, desc):
-        return self.runner.run([merged(s, self.mod) for s in specs], desc)
+        return self.runner.run([s.merged(self.mod) for s in specs], desc)
 
 
 def modified(ctx):
@@ -48,7 +46,7 @@ def modified(ctx):
 
 def plan(ctx):
     sub = modified(ctx)
-    return [merged(s, sub.runner.mod) for module in SECTIONS for s in module.plan(sub)]
+    return [s.merged(sub.runner.mod) for module in SECTIONS for s in module.plan(sub)]
 
 
 def section(ctx):

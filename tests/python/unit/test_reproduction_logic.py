@@ -10,7 +10,7 @@ import pytest
 
 from screen_fmu.reproduction import cache, cases, half_turn, steady, steady_verdicts, transient, transient_verdicts
 from screen_fmu.reproduction.cases import STEADY_FINE, SteadyResult, TransientResult
-from screen_fmu.reproduction.plan import Findings, half_turn_spec, key, merged, steady_spec, transient_spec
+from screen_fmu.reproduction.plan import Findings, Spec, half_turn_spec, key, merged, steady_spec, transient_spec
 from screen_fmu.summary import Steady
 
 REDUCED = SimpleNamespace(reduced=True)
@@ -20,17 +20,23 @@ def test_the_reduced_plan_is_two_steady_cases_one_transient_and_one_half_turn():
     assert steady.plan(REDUCED) == [steady_spec(11.0, 0.001, stop=12.0), steady_spec(11.0, 0.4, stop=12.0)]
     assert transient.plan(REDUCED) == [transient_spec(11.0, 0.4, 15.0)]
     assert half_turn.plan(REDUCED) == [half_turn_spec(11.0, 0.4, True)]
-    assert half_turn.plan(REDUCED)[0]["params"]["M_r"] > 0, "the increased resistance"
+    assert half_turn.plan(REDUCED)[0].part("params")["M_r"] > 0, "the increased resistance"
     assert STEADY_FINE == (10.0, 10.5, 11.0, 11.5)
 
 
 def test_a_key_is_the_case_whatever_the_order_of_its_parts():
-    a = {"kind": "steady", "m_n": 11.0, "feed": 0.4, "params": {"beta": 0.2, "psi": 0.1}}
-    b = {"params": {"psi": 0.1, "beta": 0.2}, "feed": 0.4, "m_n": 11.0, "kind": "steady"}
-    assert key(a) == key(b)
-    assert key(a) != key({**a, "feed": 0.3})
+    a = steady_spec(11.0, 0.4, mod={"params": {"beta": 0.2, "psi": 0.1}})
+    b = steady_spec(11.0, 0.4, mod={"params": {"psi": 0.1, "beta": 0.2}, "scale": {}})
+    assert key(a) == key(b) and a.text() == b.text() and hash(a) == hash(b)
+    assert key(a) != key(steady_spec(11.0, 0.3, mod=a.mod()))
+    assert (
+        a.text()
+        == '{"feed": 0.4, "kind": "steady", "m_n": 11.0, "params": [["beta", 0.2], ["psi", 0.1]], "stop": 20.0}'
+    )
     # a modification merged keeps the spec's own values
     assert merged({"params": {"M_r": 1.0}}, {"params": {"M_r": 2.0, "mu": 0.5}}) == {"params": {"mu": 0.5, "M_r": 1.0}}
+    moved = half_turn_spec(11.0, 0.4, True).merged({"params": {"M_r": 0.0, "beta": 0.2}})
+    assert moved.part("params") == {"M_r": half_turn_spec(11.0, 0.4, True).part("params")["M_r"], "beta": 0.2}
 
 
 def test_transients_of_one_start_up_are_one_task():
@@ -46,18 +52,19 @@ def test_transients_of_one_start_up_are_one_task():
 def test_the_cache_is_keyed_by_case_fmus_and_results_form(tmp_path, monkeypatch):
     runner = cache.Runner(None, None, "sha-a", tmp_path, use_cache=True)
     spec = steady_spec(11.0, 0.4)
-    path = runner._path(key(spec))
-    assert path == runner._path(key(dict(reversed(list(spec.items())))))
-    assert path != cache.Runner(None, None, "sha-b", tmp_path, True)._path(key(spec)), "another FMU"
+    path = runner._path(spec)
+    assert path == runner._path(steady_spec(11.0, 0.4, mod={"drive": {}}))
+    assert path != runner._path(steady_spec(11.0, 0.4, trace=True)), "another case"
+    assert path != cache.Runner(None, None, "sha-b", tmp_path, True)._path(spec), "another FMU"
     monkeypatch.setattr(cache, "RESULTS_FORM", "older")
-    assert path != runner._path(key(spec)), "another form of the results"
+    assert path != runner._path(spec), "another form of the results"
 
 
 def test_a_cached_result_is_read_back_and_not_run(tmp_path):
     runner = cache.Runner(None, None, "sha", tmp_path, use_cache=True)
     spec = transient_spec(11.0, 0.4, 15.0)
     result = TransientResult(2.6e-3, 2.7e-3, 8e-3, 7e-3, 2e-3, 9e-3, 5e-3, 1e-3, 30.0)
-    with open(runner._path(key(spec)), "wb") as f:
+    with open(runner._path(spec), "wb") as f:
         pickle.dump(result, f)
     assert runner.run([spec, spec], "cases")[key(spec)] == result
     assert (runner.cached, runner.ran) == (1, 0)
@@ -121,5 +128,5 @@ def test_a_spec_is_a_case_on_the_reproductions_step_program():
     steady_case = cases.task_of(steady_spec(20.0, 0.1), DEFAULTS).case
     assert steady_case.steps.fine_from == STEADY_FINE and steady_case.stop == 20.0
     assert steady_case.supply.t_off == steady_case.stop, "switched off at the stop"
-    trial = cases.task_of({"kind": "half_turn_trial", "m_n": 11.0, "feed": 0.001, "moment": 8.5}, DEFAULTS)
+    trial = cases.task_of(Spec.of("half_turn_trial", 11.0, 0.001, moment=8.5), DEFAULTS)
     assert (trial.moment, trial.case.stop, trial.look) == (8.5, cases.HALF_TURN_TIME, cases.STEPS.step)
