@@ -103,7 +103,7 @@ def fmpy(c, steps):
 def on_libcosim(c, step_ns):
     """The summary figures of libcosim's run of case `c` at `step_ns`."""
     record = libcosim.run(step_ns, c.stop, c.screen_values(), c.motor_values(), stop_when_reversed_after=c.t_off)
-    return Summary.of(record, c.t_off, c.screen_parameters()).flat()
+    return Summary.of(record, c.t_off, c.screen_parameters(), c.drive.model).flat()
 
 
 def deviation(m, reference):
