@@ -1,8 +1,9 @@
 """The paper reproduced through the FMUs (`screen-fmu reproduce` is its command).
 
-`plan` builds the cases as JSON-able specs and holds the context the sections share; `cache`
-runs them on Dask, each at most once, cached by case and FMU hashes; `cases` (on `cosim`) is
-what a worker runs, one function per kind of case (`cases.KINDS`). Each section of the report
+`plan` names the cases (`plan.Spec`: the paper's case and its modification) and holds the
+context the sections share; `cache` runs them on Dask, each at most once, cached by case and FMU
+hashes, as `cases.Task`s that carry a `case.Case` each; `cases` (on `cosim`) is what a worker
+runs, one function per kind of case (`cases.KINDS`), each giving a dataclass of results. Each section of the report
 is a module with `plan(context)`, the cases it needs run up front, and `section(context)`, its
 Markdown lines: `steady`, `transient`, `half_turn`, `figures`, `conclusions` (with
 `transient_verdicts` and `steady_verdicts`), `sensitivity`, `calibration`; then, each run and
