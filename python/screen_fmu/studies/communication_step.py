@@ -33,20 +33,10 @@ from screen_fmu.command_line import checkout_with_cargo, parser
 from screen_fmu.pair import open_pair
 from screen_fmu.paths import fmu_path
 from screen_fmu.slave import start_values
-from screen_fmu.summary import Summary
+from screen_fmu.summary import MAXIMA, WINDOW, Summary
 
-COLUMNS = [
-    ("omega", "{:.3f}"),
-    ("A_x", "{:.5f}"),
-    ("A_y", "{:.5f}"),
-    ("x_start_up", "{:.5f}"),
-    ("y_start_up", "{:.5f}"),
-    ("alpha_start_up", "{:.5f}"),
-    ("x_coasting", "{:.5f}"),
-    ("y_coasting", "{:.5f}"),
-    ("alpha_coasting", "{:.5f}"),
-    ("coasting_time", "{:.2f}"),
-]
+# The summary figures of the table (`Summary.flat`'s names) with their formats.
+COLUMNS = [("omega", "{:.3f}"), *((q, "{:.5f}") for q in ("A_x", "A_y", *MAXIMA)), ("coasting_time", "{:.2f}")]
 
 
 def monolithic_output(motor, *options):
@@ -86,9 +76,9 @@ def sampling(motor, feed, t_off):
         out = monolithic_output(motor, "--feed", str(feed), "--stop", str(t_off), "--sample", str(sample))
         rows = list(csv.reader(io.StringIO(out)))
         record = master.Record(rows[0], [[float(v) for v in r] for r in rows[1:]])
-        s = measure.steady(record, 2.0)
+        s = measure.steady(record, WINDOW)
         t = record.column("t")
-        sel = t >= t_off - 2.0 - 1e-9
+        sel = t >= t_off - WINDOW - 1e-9
         a = np.sort(measure.amplitudes_per_revolution(t[sel], record.column("phi")[sel], record.column("y")[sel]))
         cut = int(np.argmax(np.diff(a))) + 1
         groups = [f"{g.mean():.6f} ({len(g)})" for g in (a[:cut], a[cut:])]
@@ -113,7 +103,7 @@ def fmpy(c, steps):
 def on_libcosim(c, step_ns):
     """The summary figures of libcosim's run of case `c` at `step_ns`."""
     record = libcosim.run(step_ns, c.stop, c.screen_values(), c.motor_values(), stop_when_reversed_after=c.t_off)
-    return Summary.of(record, c.t_off, c.screen_parameters()).flat()
+    return Summary.of(record, c.t_off, c.screen_parameters(), c.drive.model).flat()
 
 
 def deviation(m, reference):
