@@ -1,0 +1,3 @@
+from screen_fmu.explorer import main
+
+main()
