@@ -13,6 +13,7 @@ import threading
 import uuid
 from pathlib import Path
 
+import flask
 from dash import ALL, Dash, Input, Output, State, ctx, dcc, html, no_update
 
 from screen_fmu import main_job
@@ -34,7 +35,7 @@ class Page:
     its runs' count so far, its status line, and what its last runs show (made once)."""
 
     def __init__(self):
-        self.runs, self.job, self.job_model, self.count, self.lock = [], None, None, 0, threading.Lock()
+        self.runs, self.job, self.job_model, self.count, self.lock = [], None, None, 0, threading.RLock()
         self.status, self.shown = "", None
         self.models = {}  # the screen FMU (catalogue.Model) of each run by number
 
@@ -72,8 +73,8 @@ class Explorer:
             case, messages = inputs.read(texts, choices, model, self.catalogue.motor)
             if messages:
                 return "not run: " + "; ".join(f"{name}: {text}" for name, text in messages.items()), False
-            page.job = Job(case, model.path, self.catalogue.motor.path, model.column_outputs())
             page.job_model, page.status = model, "starting ..."
+            page.job = Job(case, model.path, self.catalogue.motor.path, model.column_outputs(), self.concluder(page))
         return page.status, True
 
     def cancel(self, page_id):
@@ -91,8 +92,22 @@ class Explorer:
             if job is not None and job.state == "running":
                 page.status = f"running: simulated {job.simulated:.1f} s of at most {job.case.stop:g} s"
             elif job is not None:
-                page.job, page.status = None, self.ended(page, job)
+                self.conclude(page, job)
             return page.status, page.count, page.job is not None
+
+    def concluder(self, page):
+        """What a job of `page` does as it ends: it concludes there (and the poll finds it done)."""
+        return lambda job: self.conclude(page, job)
+
+    @staticmethod
+    def conclude(page, job):
+        """Keeps what the page's job `job` gave once it has ended, and makes what it shows."""
+        with page.lock:
+            if page.job is not job:
+                return
+            page.job, page.status = None, Explorer.ended(page, job)
+            if job.state == "done":
+                page.shown = (page.count, made(page.runs))
 
     @staticmethod
     def ended(page, job):
@@ -115,10 +130,8 @@ class Explorer:
         of the page's runs (made once for each latest run)."""
         page = self.page(page_id)
         with page.lock:
-            runs = page.runs
             if page.shown is None or page.shown[0] != page.count:
-                made = (figures.overview(runs), figures.run_up(runs), str(runs[-1][1].summary), figures.table(runs))
-                page.shown = (page.count, made)
+                page.shown = (page.count, made(page.runs))
             return page.shown[1]
 
     def columns(self, page_id, number, fmu_window):
@@ -148,6 +161,12 @@ class Explorer:
             path = Path(folder) / "run.csv"
             main_job.write_csv(_Rows(o.names, o.rows.tolist()), path)
             return {"content": path.read_text(), "filename": f"screen-fmu-run{number}.csv"}
+
+
+def made(runs):
+    """What runs show: the overview, the run-up, the latest summary as the main job prints it
+    and the table."""
+    return figures.overview(runs), figures.run_up(runs), str(runs[-1][1].summary), figures.table(runs)
 
 
 class _Rows:
@@ -265,7 +284,7 @@ def layout(catalogue):
         [
             dcc.Store(id="page", data=uuid.uuid4().hex),
             dcc.Store(id="latest"),
-            dcc.Interval(id="poll", interval=200, disabled=True),
+            dcc.Interval(id="poll", interval=250, disabled=True),
             dcc.Download(id="download"),
             html.Div(
                 [
@@ -332,12 +351,27 @@ def choices_of(drive, preset, derivatives):
     return {"drive": drive, "preset": preset, "derivatives": bool(derivatives)}
 
 
+def refuse_malformed(callbacks):
+    """A callback request whose body is not one of the page's `callbacks` (a JSON object naming
+    the output of one, with lists of inputs and states) gets 400 before Dash reads it."""
+    if flask.request.method != "POST" or not flask.request.path.endswith("/_dash-update-component"):
+        return None
+    body = flask.request.get_json(silent=True)
+    well_formed = (
+        isinstance(body, dict)
+        and body.get("output") in callbacks
+        and all(isinstance(body.get(k, []), list) for k in ("inputs", "state", "changedPropIds"))
+    )
+    return None if well_formed else ("not a callback request", 400, {"Content-Type": "text/plain"})
+
+
 def make_app(catalogue):
     """The Dash app of the explorer over `catalogue`, its assets served from the package."""
     explorer = Explorer(catalogue)
     app = Dash(__name__, title="screen-fmu explorer", serve_locally=True, update_title=None)
     app.layout = lambda: layout(catalogue)
     app.explorer = explorer
+    app.server.before_request(lambda: refuse_malformed(app.callback_map))
 
     @app.callback(Output("machine-fields", "children"), Input("fmu", "value"), prevent_initial_call=True)
     def machine(fmu):

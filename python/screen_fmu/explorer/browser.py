@@ -22,8 +22,9 @@ OPTIONS = (
 )
 
 
-def chromium(user_data_dir, width=1500, height=1900):
-    """A headless Chromium with a fresh profile in `user_data_dir`."""
+def chromium(user_data_dir, width=1500, height=1900, downloads=None):
+    """A headless Chromium with a fresh profile in `user_data_dir`, saving what it downloads
+    into the folder `downloads` (if given)."""
     from selenium import webdriver
     from selenium.webdriver.chrome.service import Service
 
@@ -31,7 +32,21 @@ def chromium(user_data_dir, width=1500, height=1900):
     options.binary_location = CHROMIUM
     for option in (*OPTIONS, f"--user-data-dir={user_data_dir}", f"--window-size={width},{height}"):
         options.add_argument(option)
-    return webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    driver = webdriver.Chrome(service=Service(CHROMEDRIVER), options=options)
+    if downloads is not None:
+        driver.execute_cdp_cmd("Page.setDownloadBehavior", {"behavior": "allow", "downloadPath": str(downloads)})
+    return driver
+
+
+# Times a run in the page's clock: the click on Run, and the status line's change to a result.
+CLOCK = """
+document.getElementById('run').addEventListener('click', () => { window.runClicked = performance.now(); });
+new MutationObserver(() => {
+  if (/^(run #|cancelled|the run failed|not run)/.test(document.getElementById('status').innerText)) {
+    window.runEnded = performance.now();
+  }
+}).observe(document.getElementById('status'), {childList: true, subtree: true, characterData: true});
+"""
 
 
 class Page:
@@ -41,6 +56,7 @@ class Page:
         self.driver, self.timeout = driver, timeout
         driver.get(url)
         self.wait(lambda: self.find("#run").is_enabled())
+        driver.execute_script(CLOCK)
 
     def find(self, css):
         from selenium.webdriver.common.by import By
@@ -61,7 +77,7 @@ class Page:
         """Types `text` into field `name` (after clearing it)."""
         from selenium.webdriver.common.keys import Keys
 
-        field = self.find(f"input.field-{name}")
+        field = self.find(f".field-{name} input")
         field.send_keys(Keys.CONTROL, "a")
         field.send_keys(Keys.DELETE)
         if text:
@@ -84,6 +100,11 @@ class Page:
         self.click("run")
         self.wait(lambda: self.status() != before and not self.status().startswith(("starting", "running")), timeout)
         return self.status()
+
+    def seconds(self):
+        """The last run's time in the page's own clock: from the click on Run to its status
+        line and figures (they come in one answer), s."""
+        return self.driver.execute_script("return (window.runEnded - window.runClicked) / 1000;")
 
     def summary(self):
         return self.find("#summary-text").text
@@ -108,7 +129,7 @@ def screenshot(path, fmu_dirs=(), feed="0.4"):
     threading.Thread(target=server.serve_forever, daemon=True).start()
     try:
         with tempfile.TemporaryDirectory() as profile:
-            driver = chromium(profile, 1500, 1450)
+            driver = chromium(profile, 1500, 1415)
             try:
                 page = Page(driver, f"http://127.0.0.1:{server.server_port}/", timeout=120)
                 page.run()

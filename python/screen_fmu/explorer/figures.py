@@ -14,7 +14,7 @@ from screen_fmu.pair import RUN_UP
 
 COLOURS = qualitative.Plotly
 DASHES = ("solid", "dash", "dot")
-POINTS = 2500  # the overview's samples per curve at most (its curves are smooth or steps)
+POINTS = 1500  # the overview's samples per curve at most (its curves are smooth or steps)
 # The summary's rows: Summary.flat()'s names, their labels, units and the main job's formats.
 ROWS = [
     ("A_x", "steady A_x", "m", ".5f"),
@@ -100,7 +100,8 @@ def run_trace(fig, number, o, xy, row, hover, dash="solid"):
 
 
 def shade(fig, o):
-    """The phases of run `o` as the main job shades them: start-up, steady state, coasting."""
+    """The phases of run `o` as the main job shades them: start-up, steady state, coasting
+    (named where there is room)."""
     t = o.column("t")
     window = main_plot.run_up_window(o.motor, o.case.steps, o.run_up_end)
     for (a, b), fill, name in (
@@ -109,17 +110,10 @@ def shade(fig, o):
         ((o.case.t_off, t[-1]), "blue", "switch-off, coasting"),
     ):
         if b > a:
+            named = {"annotation_text": name, "annotation_position": "top left", "annotation_font_size": 10}
+            roomy = b - a > 0.1 * (t[-1] - t[0])
             fig.add_vrect(
-                x0=a,
-                x1=b,
-                fillcolor=fill,
-                opacity=0.07,
-                line_width=0,
-                annotation_text=name,
-                annotation_position="top left",
-                annotation_font_size=10,
-                row=1,
-                col=1,
+                x0=a, x1=b, fillcolor=fill, opacity=0.07, line_width=0, row=1, col=1, **(named if roomy else {})
             )
 
 

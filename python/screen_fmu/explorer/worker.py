@@ -92,10 +92,11 @@ def simulate(case, screen_fmu, motor_fmu, sampled, progress, cancel, connection)
 
 
 class Job:
-    """One run in its own process; `state` is "running", "done", "cancelled" or "error"."""
+    """One run in its own process; `state` is "running", "done", "cancelled" or "error", and
+    `on_end(job)` is called (in a thread of the server) once it is no longer running."""
 
-    def __init__(self, case, screen_fmu, motor_fmu, sampled=()):
-        self.case, self.started = case, time.perf_counter()
+    def __init__(self, case, screen_fmu, motor_fmu, sampled=(), on_end=None):
+        self.case, self.started, self.on_end = case, time.perf_counter(), on_end
         self.progress, self.cancel = CONTEXT.RawValue("d", 0.0), CONTEXT.RawValue("b", 0)
         receiving, sending = CONTEXT.Pipe(duplex=False)
         self.process = CONTEXT.Process(
@@ -124,6 +125,8 @@ class Job:
             self.message = answer[1] if answer[0] == "error" else ""
         self.state = answer[0]
         self.finished.set()
+        if self.on_end is not None:
+            self.on_end(self)
 
     @property
     def simulated(self):

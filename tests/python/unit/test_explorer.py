@@ -118,7 +118,7 @@ def test_the_figures_overlay_every_run_with_the_main_jobs_panels():
     assert {d.name for d in overview.data} == {figures.label(n, o) for n, o in RUNS}
     assert all(len(d.x) <= figures.POINTS + 1 for d in overview.data)
     assert len(overview.layout.shapes) == 3  # the latest run's phases
-    assert [a.text for a in overview.layout.annotations] == ["start-up", "steady state", "switch-off, coasting"]
+    assert [a.text for a in overview.layout.annotations] == ["steady state", "switch-off, coasting"]  # start-up: 5 %
     run_up = figures.run_up(RUNS)
     assert len(run_up.data) == 2 * 3 and len(run_up.layout.shapes) == 2 * 3  # x, y, alpha; the run-up's end
     t = RUNS[0][1].column("t")
@@ -185,7 +185,7 @@ def test_a_finished_run_is_kept_with_at_most_the_last_runs():
 def test_a_malformed_request_gets_an_error_response_not_a_traceback():
     client = make_app(Catalogue({"SuspendedScreen": SCREEN}, MOTOR)).server.test_client()
     assert client.get("/").status_code == 200
-    for body, kind in ((b"\x00garbage{", "application/json"), (b'{"output": "status.children"}', "application/json")):
-        answer = client.post("/_dash-update-component", data=body, content_type=kind)
-        assert 400 <= answer.status_code < 600, answer.status_code
+    for body in (b"\x00garbage{", b'{"output": "status.children"}', b'{"output": "x.y", "inputs": []}'):
+        answer = client.post("/_dash-update-component", data=body, content_type="application/json")
+        assert answer.status_code == 400, answer.status_code
         assert b"Traceback" not in answer.data and b'File "' not in answer.data
