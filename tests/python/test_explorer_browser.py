@@ -44,6 +44,7 @@ def downloads(tmp_path_factory):
 @pytest.fixture(scope="module")
 def driver(tmp_path_factory, downloads):
     browser = chromium(tmp_path_factory.mktemp("profile"), downloads=downloads)
+    browser.get("about:blank")  # the browser's own first navigation, before the server starts
     yield browser
     browser.quit()
 
@@ -81,6 +82,11 @@ def test_a_run_shows_the_python_apis_summary_of_the_same_case(page):
     page.wait(lambda: "layer 1" in page.traces("columns"))
     columns = page.traces("columns")
     assert columns.count("sieve under the column") == 4 and "feed's load on the sieve F_sieve" in columns
+    assert page.title("columns").startswith("run #1, 14.7 s to 15 s: ")  # the 0.3 s before the switch-off
+    page.type("#window-from", "12")
+    page.type("#window-to", "12.5")
+    page.wait(lambda: page.title("columns").startswith("run #1, 12 s to 12.5 s: "))
+    assert "(51 communication points)" in page.title("columns")  # every 10 ms in the steady state
 
 
 def test_a_value_out_of_bounds_has_its_message_and_nothing_runs(page):

@@ -74,10 +74,14 @@ class Page:
         raise TimeoutError(f"the page did not get there in {timeout or self.timeout} s; status: {self.status()!r}")
 
     def set(self, name, text):
-        """Types `text` into field `name` (after clearing it)."""
+        """Types `text` into the case's field `name` (after clearing it)."""
+        self.type(f".field-{name} input", text)
+
+    def type(self, css, text):
+        """Types `text` into the input `css` (after clearing it)."""
         from selenium.webdriver.common.keys import Keys
 
-        field = self.find(f".field-{name} input")
+        field = self.find(css)
         field.send_keys(Keys.CONTROL, "a")
         field.send_keys(Keys.DELETE)
         if text:
@@ -105,6 +109,12 @@ class Page:
         """The last run's time in the page's own clock: from the click on Run to its status
         line and figures (they come in one answer), s."""
         return self.driver.execute_script("return (window.runEnded - window.runClicked) / 1000;")
+
+    def title(self, graph):
+        """The title of a graph's figure as plotly holds it in the page."""
+        return self.driver.execute_script(
+            f"return document.querySelector('#{graph} .js-plotly-plot').layout.title.text;"
+        )
 
     def summary(self):
         return self.find("#summary-text").text
