@@ -133,7 +133,7 @@ class Page:
 def screenshot(path, fmu_dirs=(), feed="0.4"):
     """Serves the explorer on a free port of 127.0.0.1, runs the default case and the default
     with feed `feed` in a headless Chromium and saves the page as the PNG `path`."""
-    from screen_fmu.explorer import serve
+    from screen_fmu.explorer.serve import serve
 
     server = serve("127.0.0.1", 0, fmu_dirs, announce=False)
     threading.Thread(target=server.serve_forever, daemon=True).start()

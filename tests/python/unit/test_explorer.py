@@ -3,6 +3,7 @@
 summary table; the Dash app's answers to a malformed request."""
 
 import math
+import zipfile
 from dataclasses import replace
 
 import numpy as np
@@ -189,3 +190,31 @@ def test_a_malformed_request_gets_an_error_response_not_a_traceback():
         answer = client.post("/_dash-update-component", data=body, content_type="application/json")
         assert answer.status_code == 400, answer.status_code
         assert b"Traceback" not in answer.data and b'File "' not in answer.data
+
+
+def fake_fmu(path, xml):
+    """An archive holding only a modelDescription: enough for the catalogue, which only reads it."""
+    with zipfile.ZipFile(path, "w") as archive:
+        archive.write(xml, "modelDescription.xml")
+    return path
+
+
+def test_the_catalogue_offers_the_screen_fmus_found_by_name_and_nothing_else(tmp_path):
+    package, extra = tmp_path / "package", tmp_path / "extra"
+    package.mkdir()
+    extra.mkdir()
+    fake_fmu(package / "SuspendedScreen.fmu", SCREEN.path)
+    fake_fmu(package / "InductionMotor.fmu", MOTOR.path)
+    fake_fmu(extra / "SuspendedScreen.fmu", SCREEN.path)
+    fake_fmu(extra / "SuspendedScreen_4x4.fmu", SCREEN.path)
+    (extra / "notes.txt").write_text("not an FMU")
+    found = Catalogue.find([extra], package, package / "InductionMotor.fmu")
+    assert list(found.screens) == ["SuspendedScreen", "SuspendedScreen (extra)", "SuspendedScreen_4x4"]
+    assert (found.screen("SuspendedScreen_4x4").columns, found.screen("SuspendedScreen_4x4").layers) == (4, 4)
+    assert found.motor.variables["t_ramp"].low == 0.0
+    with pytest.raises(ValueError, match="no screen FMU named '../extra/SuspendedScreen.fmu'"):
+        found.screen("../extra/SuspendedScreen.fmu")
+    with pytest.raises(ValueError, match="not a folder"):
+        Catalogue.find([tmp_path / "missing"], package, package / "InductionMotor.fmu")
+    with pytest.raises(ValueError, match="no SuspendedScreen"):
+        Catalogue.find([], extra, extra / "InductionMotor.fmu")
