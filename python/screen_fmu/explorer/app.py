@@ -372,6 +372,7 @@ def make_app(catalogue):
     app.layout = lambda: layout(catalogue)
     app.explorer = explorer
     app.server.before_request(lambda: refuse_malformed(app.callback_map))
+    app.server.register_error_handler(ScreenFmuError, lambda e: (str(e), 400, {"Content-Type": "text/plain"}))
 
     @app.callback(Output("machine-fields", "children"), Input("fmu", "value"), prevent_initial_call=True)
     def machine(fmu):
