@@ -114,12 +114,13 @@ def test_two_runs_are_both_in_the_figures_and_the_table(page):
 
 
 def test_a_long_run_is_cancelled_and_the_server_takes_the_next(page):
-    page.set("t_off", "300")
-    page.set("stop", "400")
+    page.set("t_off", "900")  # some 6 s of loop: long enough to be cancelled on its way
+    page.set("stop", "960")
     page.click("run")
     page.wait(lambda: float(re.match(r"running: simulated ([0-9.]+) s", page.status()).group(1)) > 1.0)
     page.click("cancel")
     page.wait(lambda: page.status().startswith("cancelled at t = "))
+    assert float(re.match(r"cancelled at t = ([0-9.]+) s", page.status()).group(1)) < 900
     assert page.summary() == ""
     page.set("t_off", "")
     page.set("stop", "120")
