@@ -3,7 +3,7 @@ progress in simulated seconds in shared memory, a cancel flag it checks as it go
 `Outcome` (the record, the summary, the columns' samples) or the message of what stopped it,
 received by a thread of the server. The processes fork from a server process that imported the
 package once (multiprocessing's forkserver), so a run starts in milliseconds and no thread of
-the web server is ever forked."""
+the web server is ever forked (where there is no forkserver, Windows, each starts afresh)."""
 
 import contextlib
 import io
@@ -16,8 +16,11 @@ import numpy as np
 
 from screen_fmu.pair import open_pair, run_up_end
 
-CONTEXT = multiprocessing.get_context("forkserver")
-CONTEXT.set_forkserver_preload(["screen_fmu.explorer.worker"])
+# Where there is no forkserver (Windows), each run's process starts afresh (spawn).
+FORKSERVER = "forkserver" in multiprocessing.get_all_start_methods()
+CONTEXT = multiprocessing.get_context("forkserver" if FORKSERVER else "spawn")
+if FORKSERVER:
+    CONTEXT.set_forkserver_preload(["screen_fmu.explorer.worker"])
 CHECK_EVERY = 0.05  # s simulated between two looks at the cancel flag
 
 
@@ -149,4 +152,5 @@ def warm_in_background():
         process.start()
         process.join()
 
-    threading.Thread(target=start, daemon=True).start()
+    if FORKSERVER:
+        threading.Thread(target=start, daemon=True).start()
