@@ -16,7 +16,7 @@ from pathlib import Path
 import flask
 from dash import ALL, Dash, Input, Output, State, ctx, dcc, html, no_update
 
-from screen_fmu import main_job
+from screen_fmu import main_job, master
 from screen_fmu.case import DRIVE_MODELS
 from screen_fmu.errors import ScreenFmuError
 from screen_fmu.explorer import figures, inputs
@@ -159,7 +159,7 @@ class Explorer:
         o = runs[number]
         with tempfile.TemporaryDirectory() as folder:
             path = Path(folder) / "run.csv"
-            main_job.write_csv(_Rows(o.names, o.rows.tolist()), path)
+            main_job.write_csv(master.Record(o.names, o.rows.tolist()), path)
             return {"content": path.read_text(), "filename": f"screen-fmu-run{number}.csv"}
 
 
@@ -167,13 +167,6 @@ def made(runs):
     """What runs show: the overview, the run-up, the latest summary as the main job prints it
     and the table."""
     return figures.overview(runs), figures.run_up(runs), str(runs[-1][1].summary), figures.table(runs)
-
-
-class _Rows:
-    """A record's names and rows, as main_job.write_csv reads them."""
-
-    def __init__(self, names, rows):
-        self.names, self.rows = names, rows
 
 
 def field_row(field, models):
@@ -194,9 +187,7 @@ def field_row(field, models):
     value = "" if field.initial is None else f"{field.initial:g}"
     return html.Div(
         [
-            html.Label(
-                field.label, htmlFor=f"field-{field.name}", style={"width": "44%"}, title=v.description if v else ""
-            ),
+            html.Label(field.label, style={"width": "44%"}, title=v.description if v else ""),
             dcc.Input(
                 id={"role": FIELD, "name": field.name},
                 className=f"field-{field.name}",
