@@ -31,7 +31,7 @@ from screen_fmu.errors import ScreenFmuError
 
 PROG = "screen-fmu"
 # The extra of the package that installs a module some commands import.
-EXTRAS = {"dask": "reproduction", "distributed": "reproduction", "libcosimpy": "libcosim"}
+EXTRAS = {"dask": "reproduction", "distributed": "reproduction", "libcosimpy": "libcosim", "dash": "explorer"}
 OUT = Path("out")  # the default --out, relative to the current folder
 
 
@@ -55,6 +55,7 @@ COMMANDS = [
     Command("work-precision", "screen_fmu.studies.work_precision", "the integrators' work and precision (checkout)"),
     Command("fmu-speed", "screen_fmu.studies.fmu_speed", "the screen FMU's real-time factors through fmpy"),
     Command("libcosim", "screen_fmu.libcosim", "the pair on libcosim (the libcosim extra)"),
+    Command("serve", "screen_fmu.explorer.serve", "the explorer: the pair from a local web page (the explorer extra)"),
 ]
 
 

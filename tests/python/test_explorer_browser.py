@@ -1,4 +1,4 @@
-"""The explorer in a real browser: `python -m screen_fmu.explorer` started on a free port in a
+"""The explorer in a real browser: `screen-fmu serve` started on a free port in a
 subprocess, driven through selenium in Debian's headless Chromium (/usr/bin/chromium and
 /usr/bin/chromedriver, so Selenium Manager downloads nothing; every host but 127.0.0.1
 unresolvable, so the page must do with what the server serves). It runs cases from the page
@@ -11,6 +11,7 @@ import time
 import urllib.error
 import urllib.request
 from dataclasses import replace
+from pathlib import Path
 
 import pytest
 
@@ -26,7 +27,7 @@ def server(fmu_path, motor_path, driver):
     process."""
     started = time.perf_counter()
     process = subprocess.Popen(
-        [sys.executable, "-m", "screen_fmu.explorer", "--port", "0"], stdout=subprocess.PIPE, text=True
+        [Path(sys.executable).parent / "screen-fmu", "serve", "--port", "0"], stdout=subprocess.PIPE, text=True
     )
     line = process.stdout.readline()
     found = re.search(r"http://127\.0\.0\.1:[0-9]+/", line)

@@ -120,6 +120,11 @@ def read(texts, choices, model, motor):
         values[f.name], message = check(f, texts.get(f.name), models)
         if message:
             messages[f.name] = message
+    shares = feed_fields(model)
+    if shares and not any(f.name in messages for f in shares):
+        given = [values[f.name] if values[f.name] is not None else model.variables[f.name].start for f in shares]
+        if None not in given and abs(sum(given) - 1.0) > 1e-6:
+            messages[shares[-1].name] = f"the shares sum to {sum(given):g}: they must sum to 1"
     drive, preset = choices.get("drive"), choices.get("preset") or NO_PRESET
     if drive not in DRIVE_MODELS:
         messages["drive"] = f"one of {', '.join(DRIVE_MODELS)}"

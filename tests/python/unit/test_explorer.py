@@ -71,10 +71,16 @@ def test_an_fmu_of_another_layout_has_its_feed_profile_among_the_machines_fields
     shares = {f"feed_share{j}": Variable(f"feed_share{j}", "1", 1 / 3, 0.0, 1.0, "") for j in (1, 2, 3)}
     three = replace(SCREEN, variables={**SCREEN.variables, **shares}, columns=3)
     assert [f.name for f in inputs.groups(three)["machine"]] == ["m_n", "feed_ratio", *shares]
-    case, messages = read(model=three, feed_share1="0.5", feed_share2="0.3", feed_share3="")
-    assert messages == {} and case.machine.parameters == {"feed_share1": 0.5, "feed_share2": 0.3}
+    case, messages = read(model=three, feed_share1="0.5", feed_share2="0.3", feed_share3="0.2")
+    assert messages == {} and case.machine.parameters == {"feed_share1": 0.5, "feed_share2": 0.3, "feed_share3": 0.2}
     assert read(model=three, feed_share2="1.5")[1] == {"feed_share2": "must be at most 1"}
-    assert [f.name for f in inputs.groups(SCREEN)["machine"]] == ["m_n", "feed_ratio"]
+    # an empty share is the FMU's (1/3 here): 0.5 + 0.3 + 1/3
+    assert read(model=three, feed_share1="0.5", feed_share2="0.3")[1] == {
+        "feed_share3": "the shares sum to 1.13333: they must sum to 1"
+    }
+    four = [f"feed_share{j}" for j in range(1, 5)]  # the 4 x 4 FMU's profile, even by default
+    assert [f.name for f in inputs.groups(SCREEN)["machine"]] == ["m_n", "feed_ratio", *four]
+    assert read(feed_share1="0.4", feed_share2="0.1")[1] == {}
 
 
 def synthetic(feed, t_off=15.0, stop=30.0):
