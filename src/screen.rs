@@ -148,6 +148,8 @@ impl Slave for Screen {
     fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ScreenError> {
         let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
         simulator.step(h, &self.values.inputs)?;
+        // The maxima bound the outputs at every communication point, not only on their grid.
+        simulator.bound_maxima();
         // Interpolated inputs go on along their rates until set again (within their ranges).
         self.values.advance_inputs(h);
         self.outputs = None;

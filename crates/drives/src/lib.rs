@@ -61,7 +61,7 @@ impl Sense {
 pub(crate) fn require_positive(values: &[(&'static str, f64)]) -> Result<(), ParamError> {
     for &(name, value) in values {
         if !(value.is_finite() && value > 0.0) {
-            return Err(ParamError { name, value, reason: "must be finite and positive" });
+            return Err(ParamError { name, value, reason: "must be finite and positive".into() });
         }
     }
     Ok(())

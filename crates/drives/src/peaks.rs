@@ -23,9 +23,20 @@ impl Peaks {
         self.i_s = self.i_s.max(o.i_s);
     }
 
+    /// The peaks with the outputs `o` of the present instant: what an importer reads at a
+    /// communication point, where the moment follows the speed just set.
+    pub fn with(&self, o: &Outputs) -> Peaks {
+        let mut peaks = *self;
+        peaks.take(o);
+        peaks
+    }
+
     /// Advances `drive` from `t` by `h` while the speed goes linearly from `omega_start` to
-    /// `omega_end`, in pieces that end at the grid's instants, and samples it there.
+    /// `omega_end`, in pieces that end at the grid's instants, and samples it there and at the
+    /// step's two ends (the communication points, which the grid misses at a step that is not
+    /// a multiple of its interval).
     pub fn advance(&mut self, drive: &mut Drive, t: f64, h: f64, omega_start: f64, omega_end: f64) {
+        self.take(&drive.outputs(t, omega_start));
         let end = t + h;
         let omega_at = |tau: f64| omega_start + (omega_end - omega_start) * ((tau - t) / h);
         let mut from = t;
@@ -41,6 +52,7 @@ impl Peaks {
         }
         if end > from {
             drive.advance(from, end - from, omega_at(from), omega_end);
+            self.take(&drive.outputs(end, omega_end));
         }
     }
 }

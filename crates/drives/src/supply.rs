@@ -121,12 +121,13 @@ impl Program {
 
     /// Checks the times and the ramp.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let err = |name, value, reason| Err(ParamError { name, value, reason });
+        let err = |name, value, reason: &'static str| Err(ParamError { name, value, reason: reason.into() });
         if !self.t_on.is_finite() {
             return err("t_on", self.t_on, "must be finite");
         }
         if self.t_off.is_nan() || self.t_off < self.t_on {
-            return err("t_off", self.t_off, "must not precede t_on");
+            let reason = format!("must not precede t_on = {}", self.t_on);
+            return Err(ParamError { name: "t_off", value: self.t_off, reason: reason.into() });
         }
         if let Start::Ramp { t_ramp, boost } = self.start {
             require_positive(&[("t_ramp", t_ramp)])?;

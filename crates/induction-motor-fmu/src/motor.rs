@@ -52,7 +52,10 @@ impl Slave for Motor {
         match self.values.get_real(var)? {
             Got::Stored(x) => Ok(x),
             Got::Computed(Source::Output(field)) => self.outputs().map(|o| field(&o)),
-            Got::Computed(Source::Peak(field)) => Ok(field(&self.peaks)),
+            Got::Computed(Source::Peak(field)) => {
+                let now = self.outputs()?;
+                Ok(field(&self.peaks.with(&now)))
+            }
         }
     }
 

@@ -213,7 +213,7 @@ impl Params {
 
     /// Checks that the parameters describe a machine; the first offending one is named.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let err = |name, value, reason| Err(ParamError { name, value, reason });
+        let err = |name, value, reason: &'static str| Err(ParamError { name, value, reason: reason.into() });
         for (name, value) in self.named() {
             if !value.is_finite() {
                 return err(name, value, "is not finite");
@@ -268,7 +268,9 @@ impl Params {
         }
         // The feed must rest at standstill: below the angle of friction, or on a level riddle.
         if !(self.beta == 0.0 || (self.beta > 0.0 && self.beta < self.mu.atan())) {
-            return err("beta", self.beta, "must lie in [0, atan(mu)): the feed must rest at standstill");
+            let reason =
+                format!("must lie in [0, atan(mu)) = [0, {:.4}): the feed must rest at standstill", self.mu.atan());
+            return Err(ParamError { name: "beta", value: self.beta, reason: reason.into() });
         }
         Ok(())
     }
@@ -280,7 +282,7 @@ impl Params {
         let sum: f64 = self.feed_share.0.iter().sum();
         if (sum - 1.0).abs() > SHARE_SUM_TOLERANCE {
             let reason = "is the sum of the feed shares, which must be 1 within 1e-9";
-            return Err(ParamError { name: "feed_share", value: sum, reason });
+            return Err(ParamError { name: "feed_share", value: sum, reason: reason.into() });
         }
         Ok(())
     }

@@ -56,7 +56,7 @@ impl Settings {
     }
 
     pub fn validate(&self) -> Result<(), ParamError> {
-        let err = |name, value, reason| Err(ParamError { name, value, reason });
+        let err = |name, value, reason: &'static str| Err(ParamError { name, value, reason: reason.into() });
         if !(self.tolerance > 0.0 && self.tolerance <= 1e-2) {
             return err("tolerance", self.tolerance, "must lie in (0, 1e-2]");
         }

@@ -180,6 +180,12 @@ impl Simulator {
         self.integrator.stats()
     }
 
+    /// Takes the present state into the running maxima: the instant of a communication point,
+    /// which lies between the measures' samples where the step is not a multiple of theirs.
+    pub fn bound_maxima(&mut self) {
+        self.measures.bound(self.t, &self.y);
+    }
+
     /// The running measures at the last instant of their sampling grid (every
     /// [`SAMPLE`](crate::measure::running::SAMPLE) s).
     pub fn measures(&self) -> Measured {
@@ -192,7 +198,11 @@ impl Simulator {
         let settings = Settings { t_since, ..self.settings };
         settings.validate()?;
         if !(t_since > self.t && self.measures.set_t_since(t_since)) {
-            return Err(ParamError { name: "t_since", value: t_since, reason: "must lie after the current time" });
+            return Err(ParamError {
+                name: "t_since",
+                value: t_since,
+                reason: "must lie after the current time".into(),
+            });
         }
         self.settings = settings;
         Ok(())

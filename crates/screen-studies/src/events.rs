@@ -93,7 +93,7 @@ pub fn event_gaps(params: Params, settings: Settings, drive: Drive, duration: f6
     settings.validate().map_err(ModelError::Param)?;
     if settings.method != Method::Events {
         let reason = "must be the event integrator: rk4 locates no events";
-        return Err(ModelError::Param(ParamError { name: "method", value: 1.0, reason }).into());
+        return Err(ModelError::Param(ParamError { name: "method", value: 1.0, reason: reason.into() }).into());
     }
     // The simulator's own start: its checks, and the rest state it starts from.
     let start = Simulator::new(params, settings)?;

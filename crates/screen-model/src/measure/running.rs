@@ -126,6 +126,15 @@ impl Measures {
         let t = k as f64 * SAMPLE;
         self.last = k;
         self.now = p;
+        self.raise_maxima(t, &p);
+        self.revolutions.push(t, p.phi, [p.x, p.y]);
+        if k.is_multiple_of(TRACK_EVERY) {
+            self.track[(k / TRACK_EVERY) as usize % TRACKED] = [p.phi, p.feed];
+        }
+    }
+
+    /// Raises the maxima to the deviations of `p`, at `t`.
+    fn raise_maxima(&mut self, t: f64, p: &Point) {
         let d = p.deviation(&self.rest);
         let since = t >= self.t_since - 1e-9 * SAMPLE;
         for i in 0..3 {
@@ -134,10 +143,12 @@ impl Measures {
                 self.max_since[i] = self.max_since[i].max(d[i]);
             }
         }
-        self.revolutions.push(t, p.phi, [p.x, p.y]);
-        if k.is_multiple_of(TRACK_EVERY) {
-            self.track[(k / TRACK_EVERY) as usize % TRACKED] = [p.phi, p.feed];
-        }
+    }
+
+    /// Takes the state `y` at `t`, an instant between samples, into the maxima alone: a
+    /// communication point, so that each maximum bounds what an importer reads there too.
+    pub fn bound(&mut self, t: f64, y: &[f64]) {
+        self.raise_maxima(t, &Point::of(y));
     }
 
     /// Moves `t_since` to a later time than every sample taken (false, and nothing changes,
@@ -261,6 +272,12 @@ impl Running {
     /// The time of the next sample, s.
     pub fn next_time(&self) -> f64 {
         self.next() as f64 * SAMPLE
+    }
+
+    /// [`Measures::bound`] between steps (nothing staged).
+    pub fn bound(&mut self, t: f64, y: &[f64]) {
+        debug_assert_eq!(self.len, 0, "between steps");
+        self.measures.bound(t, y);
     }
 
     /// [`Measures::set_t_since`] between steps (nothing staged).
