@@ -202,76 +202,76 @@
 
     <!-- parameters of the machine (docs/model.md, "Parameters and defaults"; case "throw 3.2") -->
     <ScalarVariable name="m_o" valueReference="100" causality="parameter" variability="fixed" description="m_o: mass of the body (riddle) without the unbalance">
-      <Real unit="kg" start="400"/>
+      <Real unit="kg" start="400" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J_co" valueReference="101" causality="parameter" variability="fixed" description="J_co: central moment of inertia of the body">
-      <Real unit="kg.m2" start="150"/>
+      <Real unit="kg.m2" start="150" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="m_n" valueReference="102" causality="parameter" variability="fixed" description="m_n: unbalanced mass of the vibrator (11 kg: throw 3.2; 20 kg: throw 5.4)">
-      <Real unit="kg" start="11"/>
+      <Real unit="kg" start="11" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="e" valueReference="103" causality="parameter" variability="fixed" description="e: eccentricity of the unbalance">
-      <Real unit="m" start="0.1"/>
+      <Real unit="m" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="J_cn" valueReference="104" causality="calculatedParameter" variability="fixed" initial="calculated" description="J_cn: central moment of inertia of the unbalance with rotor and coupling, J_rotor + 0.3 m_n e^2 (0.123 at 11 kg, 0.15 at 20 kg)">
       <Real unit="kg.m2"/>
     </ScalarVariable>
     <ScalarVariable name="H_o" valueReference="105" causality="parameter" variability="fixed" description="H_o: height of the vibrator axis above the mass centre c_o">
-      <Real unit="m" start="0.1"/>
+      <Real unit="m" start="0.1" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="106" causality="parameter" variability="fixed" description="h: height of the rope attachments above c_o">
       <Real unit="m" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="a" valueReference="107" causality="parameter" variability="fixed" description="a: half distance between the rope attachments along the riddle">
-      <Real unit="m" start="0.8"/>
+      <Real unit="m" start="0.8" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k" valueReference="108" causality="parameter" variability="fixed" description="k: stiffness of each rope spring">
-      <Real unit="N/m" start="87600"/>
+      <Real unit="N/m" start="87600" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l1" valueReference="109" causality="parameter" variability="fixed" description="l1: length of rope 1 at the static balance point">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="l2" valueReference="110" causality="parameter" variability="fixed" description="l2: length of rope 2 at the static balance point">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" start="0.85" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="beta" valueReference="111" causality="parameter" variability="fixed" description="beta: inclination of the riddle to the horizontal (assumed 15 deg; below atan(mu))">
-      <Real unit="rad" displayUnit="deg" start="0.2617993877991494"/>
+      <Real unit="rad" displayUnit="deg" start="0.2617993877991494" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="psi" valueReference="112" causality="parameter" variability="fixed" description="psi: hysteresis (absorption) coefficient of the rope springs (assumed)">
-      <Real unit="1" start="0.1"/>
+      <Real unit="1" start="0.1" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="c" valueReference="113" causality="parameter" variability="fixed" description="c: bearing resistance coefficient of eq. 2g (assumed)">
-      <Real unit="N.m.s2" start="0.00023"/>
+      <Real unit="N.m.s2" start="0.00023" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="M_r" valueReference="114" causality="parameter" variability="fixed" description="M_r: constant part of the bearing resistance (0.2 or 0.3 for the first-half-turn study)">
-      <Real unit="N.m" start="0"/>
+      <Real unit="N.m" start="0" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="feed_ratio" valueReference="115" causality="parameter" variability="fixed" description="feed_ratio: feed mass m_f as a fraction of m_o, split over the columns by feed_share_j and evenly over each column's four layers">
-      <Real unit="1" start="0.2"/>
+      <Real unit="1" start="0.2" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="k0" valueReference="116" causality="parameter" variability="fixed" description="k0: contact stiffness between the sieve and feed layer 1">
-      <Real unit="N/m" start="10000000"/>
+      <Real unit="N/m" start="10000000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="k1" valueReference="117" causality="parameter" variability="fixed" description="k1: contact stiffness between neighbouring feed layers">
-      <Real unit="N/m" start="10000000"/>
+      <Real unit="N/m" start="10000000" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="R" valueReference="118" causality="parameter" variability="fixed" description="R: coefficient of restitution of the impact law (0: plastic)">
-      <Real unit="1" start="0"/>
+      <Real unit="1" start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="mu" valueReference="119" causality="parameter" variability="fixed" description="mu: Coulomb friction coefficient of the feed">
-      <Real unit="1" start="0.4"/>
+      <Real unit="1" start="0.4" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d1" valueReference="120" causality="parameter" variability="fixed" description="d1: distance of the inner feed columns from c_o along the riddle (assumed)">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" start="0.3" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d2" valueReference="121" causality="parameter" variability="fixed" description="d2: distance of the outer feed columns from c_o along the riddle (assumed)">
-      <Real unit="m" start="0.9"/>
+      <Real unit="m" start="0.9" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="w" valueReference="122" causality="parameter" variability="fixed" description="w: depth of the sieve surface below c_o (assumed)">
-      <Real unit="m" start="0.15"/>
+      <Real unit="m" start="0.15" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="g" valueReference="123" causality="parameter" variability="fixed" description="g: gravitational acceleration">
-      <Real unit="m/s2" start="9.81"/>
+      <Real unit="m/s2" start="9.81" min="0"/>
     </ScalarVariable>
 
     <!-- integrator settings -->
@@ -279,13 +279,13 @@
       <Integer start="1" min="1" max="2"/>
     </ScalarVariable>
     <ScalarVariable name="tolerance" valueReference="201" causality="parameter" variability="fixed" description="local error tolerance of the events integrator (the tolerance argument of fmi2SetupExperiment is not used: a result depends on the variables only)">
-      <Real unit="1" start="1e-06"/>
+      <Real unit="1" start="1e-06" min="0" max="0.01"/>
     </ScalarVariable>
     <ScalarVariable name="max_step" valueReference="202" causality="parameter" variability="fixed" description="largest internal step of the events integrator">
-      <Real unit="s" start="0.002"/>
+      <Real unit="s" start="0.002" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="rk4_step" valueReference="203" causality="parameter" variability="fixed" description="internal step of the rk4 integrator">
-      <Real unit="s" start="1e-05"/>
+      <Real unit="s" start="1e-05" min="1e-08" max="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="literal_friction" valueReference="204" causality="parameter" variability="fixed" description="the literal form of every non-smooth law, not of friction only (the name is older). true: the contacts' impact law, Coulomb friction, the ropes' hysteresis and the bearing's resistance as the paper writes them, each branch from the sign of a rate with sgn(0) = 0: nothing sticks or holds, no switch is located, and it chatters (the rk4 integrator only; for comparison); false: the modal laws, which hold (a sticking interface, a contact's penetration, a rope's elongation, the bearing at relative rest) and locate their switches">
       <Boolean start="false"/>
@@ -311,13 +311,13 @@
     <ScalarVariable name="v_transport_mean" valueReference="65" causality="output" variability="continuous" initial="calculated" description="mean transport velocity over the last 2 s: the mean over the four layers of their displacement along the riddle in that time over 2 s, positive down the slope (from t = 0 before 2 s)">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="x_max" valueReference="66" causality="output" variability="continuous" initial="calculated" description="largest |x - x0| since the start, x0 at the rest state (sampled every 0.25 ms)">
+    <ScalarVariable name="x_max" valueReference="66" causality="output" variability="continuous" initial="calculated" description="largest |x - x0| since the start, x0 at the rest state (sampled every 0.25 ms and at every communication point, so that it bounds the value there)">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_max" valueReference="67" causality="output" variability="continuous" initial="calculated" description="largest |y - y0| since the start, y0 at the rest state (sampled every 0.25 ms)">
+    <ScalarVariable name="y_max" valueReference="67" causality="output" variability="continuous" initial="calculated" description="largest |y - y0| since the start, y0 at the rest state (sampled every 0.25 ms and at every communication point, so that it bounds the value there)">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="alpha_max" valueReference="68" causality="output" variability="continuous" initial="calculated" description="largest |alpha - alpha0| since the start, alpha0 at the rest state (sampled every 0.25 ms)">
+    <ScalarVariable name="alpha_max" valueReference="68" causality="output" variability="continuous" initial="calculated" description="largest |alpha - alpha0| since the start, alpha0 at the rest state (sampled every 0.25 ms and at every communication point, so that it bounds the value there)">
       <Real unit="rad"/>
     </ScalarVariable>
     <ScalarVariable name="x_max_since" valueReference="69" causality="output" variability="continuous" initial="calculated" description="largest |x - x0| since t_since">
@@ -332,12 +332,12 @@
 
     <!-- parameters added after the first release (value references continue after the highest) -->
     <ScalarVariable name="J_rotor" valueReference="206" causality="parameter" variability="fixed" description="J_rotor: moment of inertia of the motor's rotor and the coupling, reduced to the vibrator shaft (assumed; sets J_cn)">
-      <Real unit="kg.m2" start="0.09"/>
+      <Real unit="kg.m2" start="0.09" min="0"/>
     </ScalarVariable>
     <ScalarVariable name="d0" valueReference="207" causality="parameter" variability="fixed" description="d0: offset of the feed columns' centre from c_o along the riddle, positive up the slope towards the feed end (0: the paper's layout, symmetric about c_o; the columns' levers are d0 -+ d2, d0 -+ d1)">
       <Real unit="m" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="preset" valueReference="208" causality="parameter" variability="fixed" description="preset: a named set of screen parameters from data/presets.csv, applied when set (logged under logEvents). 0: the defaults of docs/model.md; 1: paper_fit, fitted to the paper's Tables 1-2, steady amplitudes and coasting times (docs/paper-reproduction.md; its drive constants are the motor FMU's, applied by scripts/main.py --scenario paper_fit). It sets every parameter some preset covers (0: back to the defaults); parameters set after it change them further">
+    <ScalarVariable name="preset" valueReference="208" causality="parameter" variability="fixed" description="preset: a named set of screen parameters, applied when set (logged under logEvents). 0: the defaults (the start values); 1: paper_fit, fitted to the paper's Tables 1-2, steady amplitudes and coasting times (its drive constants are the motor FMU's, which the project's main job sets with its scenario paper_fit). It sets every parameter some preset covers (0: back to the defaults); parameters set after it change them further">
       <Integer start="0" min="0" max="1"/>
     </ScalarVariable>
     <ScalarVariable name="feed_share1" valueReference="209" causality="parameter" variability="fixed" description="feed_share_1: the share of the feed that column 1 (at the discharge end) carries, its elements each feed_share_1·feed_ratio·m_o/4; the shares must sum to 1 (checked when initialization ends)">

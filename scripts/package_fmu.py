@@ -60,13 +60,22 @@ def variable_rows(root, causalities):
         display = kind.get("displayUnit")
         if display and unit in units:
             unit += f" (shown in {display})"
-        cells = [v.get("name"), v.get("causality"), kind.get("start", ""), unit, v.get("description", "")]
+        cells = [v.get("name"), v.get("causality"), kind.get("start", ""), value_range(kind), unit, v.get("description", "")]
         rows.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
     return "\n".join(rows)
 
 
+def value_range(kind):
+    """The declared range of a variable, `[min, max]` with an open side as -inf or inf; empty
+    where it declares none (the FMU itself refuses what a range cannot say, with a message)."""
+    low, high = kind.get("min"), kind.get("max")
+    if low is None and high is None:
+        return ""
+    return f"[{low if low is not None else '-inf'}, {high if high is not None else 'inf'}]"
+
+
 def variable_table(title, rows):
-    header = "".join(f"<th>{c}</th>" for c in ("name", "causality", "start", "unit", "description"))
+    header = "".join(f"<th>{c}</th>" for c in ("name", "causality", "start", "range", "unit", "description"))
     return f"<h2>{title}</h2>\n<table>\n<tr>{header}</tr>\n{rows}\n</table>"
 
 

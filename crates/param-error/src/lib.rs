@@ -3,6 +3,7 @@
 //! but a rejected value reads the same from either: one error type for both.
 #![forbid(unsafe_code)]
 
+use std::borrow::Cow;
 use std::fmt;
 
 /// A parameter that cannot describe a model: its name (the paper's symbol), value and why.
@@ -10,7 +11,8 @@ use std::fmt;
 pub struct ParamError {
     pub name: &'static str,
     pub value: f64,
-    pub reason: &'static str,
+    /// Why, with the bound it breaks where that is a number of its own (`atan(mu)`, `t_on`).
+    pub reason: Cow<'static, str>,
 }
 
 impl fmt::Display for ParamError {
