@@ -55,7 +55,7 @@
     <Category name="logCalls" description="Every call of an FMI function"/>
   </LogCategories>
 
-  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="10" stepSize="0.01"/>
 
   <ModelVariables>
     <!-- inputs -->

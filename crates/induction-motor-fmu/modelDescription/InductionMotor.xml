@@ -50,7 +50,7 @@
     <Category name="logCalls" description="Every call of an FMI function"/>
   </LogCategories>
 
-  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.001"/>
+  <DefaultExperiment startTime="0" stopTime="20" stepSize="0.02"/>
 
   <ModelVariables>
     <ScalarVariable name="omega" valueReference="1" causality="input" variability="continuous" description="omega: shaft speed, rad/s, positive in the sense of phi (the screen's vibrator speed)">
