@@ -1,13 +1,20 @@
-"""`fmpy simulate` of each packaged FMU's default experiment, driven by the input file the FMU
+"""`fmpy simulate` of every packaged FMU's default experiment (target/fmu: SuspendedScreen.fmu,
+InductionMotor.fmu and each layout's SuspendedScreen_CxL.fmu), driven by the input file the FMU
 carries (documentation/<model>_in.csv: the screen by a start-up moment, the motor by an omega
-profile), against the reviewed reference result it carries (documentation/<model>_ref.csv, the
-same bytes as docs/fmu/<model>_ref.csv): the command any user of fmpy runs to check an FMU
-against its reference, run here as such.
+profile), against the reference result it carries (documentation/<model>_ref.csv): the command
+any user of fmpy runs to check an FMU against its reference, run here as such.
 
-A reference was written by
+Each DefaultExperiment has at most 1000 steps of its stepSize. fmpy doubles the declared step
+until a run has at most 1000 steps, so it runs such an experiment at the declared step, as fmusim
+and the other importers do: the reference is the run every importer makes. A run's results
+match the reference within 1e-6 of each output's swing (max - min over the run), so that a
+change of the model that moves a result fails here until the reference is written again:
+
     fmpy simulate target/fmu/<model>.fmu --input-file docs/fmu/<model>_in.csv \
         --output-file docs/fmu/<model>_ref.csv
-and is replaced the same way when a change of the model is meant to change the result.
+
+(then scripts/build-fmus packages it; a layout's reference is written so by
+scripts/build-fmus --layout CxL).
 """
 
 import subprocess
@@ -16,82 +23,83 @@ import zipfile
 
 import numpy as np
 import pytest
+from fmpy import read_model_description
 from fmpy.util import read_csv
 
 from fmus import built
-from screen_fmu import slave
-from screen_fmu.master import SCREEN_MEASURES
-from screen_fmu.paths import ROOT
+from screen_fmu.paths import FMU_DIR, ROOT
 
-# Per column: the largest difference accepted (SI units). About 1 % of each quantity's swing
-# in steady operation, and of the energies over the run; the feed's columns and layers those
-# of the FMU's layout (`screen_tolerances`).
-SCREEN = {
-    "x": 3e-5,
-    "y": 3e-5,
-    "alpha": 3e-5,
-    "phi": 1e-2,
-    "omega": 1e-1,
-    "x_dot": 3e-3,
-    "y_dot": 3e-3,
-    "alpha_dot": 3e-3,
-    "S1": 30.0,
-    "S2": 30.0,
-    "P": 10.0,
-    "F_sieve": 80.0,
-    "v_transport": 5e-3,
-    "E_mech": 1.0,
-    "W_drive": 1.0,
-    "D_bearing": 1.0,
-    "D_rope": 1.0,
-    "D_impact": 1.0,
-    "D_friction": 1.0,
-    # The running measures: amplitudes and maxima as the displacements, means as their quantities.
-    **{q: 3e-5 for q in SCREEN_MEASURES if not q.endswith("_mean")},
-    "omega_mean": 1e-1,
-    "v_transport_mean": 5e-3,
-}
-# The motor through its run-up, steady running and switch-off: about 1 % of the swing of each
-# (the moment's 140 N·m at switch-on, the current's 38 A, the power's 12 kW).
-MOTOR = {"M": 1.0, "I_s": 0.3, "P_el": 100.0, "M_peak": 1.0, "I_s_peak": 0.3}
+# The two FMUs of the pair, and every layout's FMU that scripts/build-fmus --layout has packaged.
+DEFAULTS = ["SuspendedScreen", "InductionMotor"]
+LAYOUTS = sorted(path.stem for path in FMU_DIR.glob("SuspendedScreen_*.fmu"))
+# The most steps fmpy runs at the declared stepSize.
+MAX_STEPS = 1000
+# A result's largest accepted difference from the reference: this share of the column's swing,
+# and for a column constant over the reference run this absolute difference (SI units).
+RELATIVE = 1e-6
+CONSTANT = 1e-12
 
 
-def screen_tolerances(path):
-    """SCREEN with the layers' positions and the feed elements and sieve points of the FMU's
-    layout: the feed elements fly a few millimetres above the sieve."""
-    layout = slave.layout(path)
-    feed = {name: 1e-3 for name in layout.layer_positions()} | {name: 1e-4 for name in layout.elements()}
-    return SCREEN | feed | {name: 3e-5 for name in layout.sieve()}
-
-
-TOLERANCES = {"SuspendedScreen": screen_tolerances, "InductionMotor": lambda path: MOTOR}
-
-
-@pytest.mark.parametrize("model", list(TOLERANCES))
-def test_the_default_experiment_matches_the_reference_the_fmu_carries(model, tmp_path):
-    path = built(model)
+def carried_files(model, path, folder):
+    """The input and reference files the FMU carries, written to `folder`; those of the two
+    default FMUs are the bytes of docs/fmu/, a layout's input is the screen's."""
     with zipfile.ZipFile(path) as fmu:
         for suffix in ("_in.csv", "_ref.csv"):
             carried = fmu.read(f"documentation/{model}{suffix}")
-            assert carried == (ROOT / "docs" / "fmu" / f"{model}{suffix}").read_bytes(), suffix
-            (tmp_path / f"{model}{suffix}").write_bytes(carried)
+            if model in DEFAULTS:
+                assert carried == (ROOT / "docs" / "fmu" / f"{model}{suffix}").read_bytes(), suffix
+            (folder / f"{model}{suffix}").write_bytes(carried)
+    if model not in DEFAULTS:
+        assert (folder / f"{model}_in.csv").read_bytes() == (
+            ROOT / "docs" / "fmu" / "SuspendedScreen_in.csv"
+        ).read_bytes()
+    return folder / f"{model}_in.csv", folder / f"{model}_ref.csv"
+
+
+def declared_times(path):
+    """The communication points of the FMU's DefaultExperiment at its declared stepSize, which
+    has at most MAX_STEPS steps of it, a whole number."""
+    experiment = read_model_description(path).defaultExperiment
+    start, stop, step = float(experiment.startTime), float(experiment.stopTime), float(experiment.stepSize)
+    steps = round((stop - start) / step)
+    assert np.isclose(steps * step, stop - start, rtol=0, atol=1e-12), "the run is a whole number of steps"
+    assert steps <= MAX_STEPS, f"{steps} steps of {step} s: fmpy would run this experiment at a longer step"
+    return start + np.arange(steps + 1) * step
+
+
+def relative_deviations(result, reference):
+    """Each output's largest difference from the reference, as a share of its bound: at most 1
+    passes."""
+    shares = {}
+    for name in reference.dtype.names[1:]:
+        swing = np.ptp(reference[name])
+        bound = RELATIVE * swing if swing > 0 else CONSTANT
+        shares[name] = float(np.max(np.abs(result[name] - reference[name]))) / bound
+    return shares
+
+
+@pytest.mark.parametrize("model", DEFAULTS + LAYOUTS)
+def test_the_default_experiment_at_its_declared_step_gives_the_reference_the_fmu_carries(model, tmp_path):
+    path = built(model)
+    inputs, carried = carried_files(model, path, tmp_path)
     output = tmp_path / f"{model}_out.csv"
     # `fmpy simulate` of the venv's fmpy (its console script runs fmpy.cli as `python -m fmpy` does)
-    command = ["simulate", path, "--input-file", str(tmp_path / f"{model}_in.csv"), "--output-file", str(output)]
+    command = ["simulate", path, "--input-file", str(inputs), "--output-file", str(output)]
     subprocess.run([sys.executable, "-m", "fmpy", *command], check=True, capture_output=True)
-    result = read_csv(str(output))
-    reference = read_csv(str(tmp_path / f"{model}_ref.csv"))
-    assert result["time"][-1] == 20.0
-    np.testing.assert_allclose(result["time"], reference["time"], rtol=0, atol=1e-12)
-    outputs = [name for name in result.dtype.names if name != "time"]
-    tolerances = TOLERANCES[model](path)
-    assert sorted(outputs) == sorted(tolerances), "every output has its stated tolerance"
-    for name in outputs:
-        deviation = np.abs(result[name] - reference[name])
-        worst = int(np.argmax(deviation))
+    result, reference = read_csv(str(output)), read_csv(str(carried))
+    times = declared_times(path)
+    np.testing.assert_allclose(result["time"], times, rtol=0, atol=1e-12)
+    np.testing.assert_allclose(reference["time"], times, rtol=0, atol=1e-12)
+    assert result.dtype.names == reference.dtype.names, "the reference has every output, in fmpy's order"
+    shares = relative_deviations(result, reference)
+    worst = max(shares, key=shares.get)
+    steps = f"{len(times) - 1} steps of {times[1] - times[0]:g} s"
+    print(f"{model}: {steps}; largest deviation {shares[worst]:.3g} of the bound ({worst})")
+    for name, share in shares.items():
+        at = int(np.argmax(np.abs(result[name] - reference[name])))
         assert (
-            deviation[worst] <= tolerances[name]
-        ), f"{name} at t = {result['time'][worst]}: {result[name][worst]} vs reference {reference[name][worst]}"
+            share <= 1.0
+        ), f"{name} at t = {result['time'][at]}: {result[name][at]} vs reference {reference[name][at]}"
 
 
 def test_the_references_show_a_run_up():
