@@ -5,10 +5,10 @@ profile), against the reference result it carries (documentation/<model>_ref.csv
 any user of fmpy runs to check an FMU against its reference, run here as such.
 
 Each DefaultExperiment has at most 1000 steps of its stepSize. fmpy doubles the declared step
-until a run has at most 1000 steps, so it runs such an experiment at the declared step, as fmusim
-and the other importers do: the reference is the run every importer makes. A run's results
-match the reference within 1e-6 of each output's swing (max - min over the run), so that a
-change of the model that moves a result fails here until the reference is written again:
+until a run has at most 1000 steps, so it runs such an experiment at the declared step, as
+fmusim does at any length: the reference is the run both make. A run's results match the
+reference within 1e-6 of each output's swing (max - min over the run), so that a change of the
+model that moves a result fails here until the reference is written again:
 
     fmpy simulate target/fmu/<model>.fmu --input-file docs/fmu/<model>_in.csv \
         --output-file docs/fmu/<model>_ref.csv
