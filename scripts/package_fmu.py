@@ -60,7 +60,14 @@ def variable_rows(root, causalities):
         display = kind.get("displayUnit")
         if display and unit in units:
             unit += f" (shown in {display})"
-        cells = [v.get("name"), v.get("causality"), kind.get("start", ""), value_range(kind), unit, v.get("description", "")]
+        cells = [
+            v.get("name"),
+            v.get("causality"),
+            kind.get("start", ""),
+            value_range(kind),
+            unit,
+            v.get("description", ""),
+        ]
         rows.append("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in cells) + "</tr>")
     return "\n".join(rows)
 

@@ -132,8 +132,8 @@ def test_an_fmu_error_shows_its_message_and_the_server_goes_on(page):
     page.set("t_on", "5")
     page.set("t_off", "2")
     status = page.run()
-    assert status.startswith("the run failed at t = 0.00 s: [ERROR] fmi2ExitInitializationMode: "), status
-    assert "t_off = 2 must not precede t_on" in status
+    assert status.startswith("the run failed at t = 0.00 s: "), status
+    assert "fmi2ExitInitializationMode" in status and "t_off = 2 must not precede t_on = 5" in status, status
     page.set("t_on", "")
     page.set("t_off", "")
     assert page.run().startswith("run #1")

@@ -19,9 +19,7 @@ T_SINCE = 1.0
 
 def run(path, model, step, **start):
     inputs = read_csv(str(ROOT / "docs" / "fmu" / f"{model}_in.csv"))
-    return simulate_fmu(
-        path, step_size=step, output_interval=step, stop_time=STOP, input=inputs, start_values=start
-    )
+    return simulate_fmu(path, step_size=step, output_interval=step, stop_time=STOP, input=inputs, start_values=start)
 
 
 @pytest.mark.parametrize("step", STEPS)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from screen_fmu.errors import ScreenFmuError
 from screen_fmu.pair import open_pair, run_up_end
 
 # Where there is no forkserver (Windows), each run's process starts afresh (spawn).
@@ -87,7 +88,9 @@ def simulate(case, screen_fmu, motor_fmu, sampled, progress, cancel, connection)
         connection.send(("done", outcome))
     except Cancelled:
         connection.send(("cancelled", progress.value))
-    except Exception as e:  # an FMU's refusal, or anything else: its message for the page
+    except ScreenFmuError as e:  # a value the FMU refused: its text carries the FMU's reason
+        connection.send(("error", str(e), progress.value))
+    except Exception as e:  # anything else: what the FMUs logged last, and the exception
         logged = [line for line in log.getvalue().splitlines() if line.strip()]
         connection.send(("error", "; ".join([*logged[-3:], f"{type(e).__name__}: {e}"]), progress.value))
     finally:

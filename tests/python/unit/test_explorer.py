@@ -86,7 +86,8 @@ def test_an_fmu_of_another_layout_has_its_feed_profile_among_the_machines_fields
 def synthetic(feed, t_off=15.0, stop=30.0):
     """A run of `master.run`'s columns made up: the vibrator runs up in 2 s, holds -100 rad/s,
     coasts from t_off and reverses at `stop`; the feed's columns move with the sieve."""
-    names = ["t", "M", *master.SCREEN_OUTPUTS, *master.SCREEN_MEASURES, "drive_M_peak", "drive_I_s_peak"]
+    layers = [f"x_layer{i}" for i in range(1, 5)]
+    names = ["t", "M", *master.BODY_OUTPUTS, *layers, *master.SCREEN_MEASURES, "drive_M_peak", "drive_I_s_peak"]
     t = np.concatenate([np.arange(0, 2, 1e-3), np.arange(2, stop + 1e-9, 1e-2)])
     omega = -100 * np.clip(t / 2, 0, 1) * np.where(t > t_off, (stop - t) / (stop - t_off), 1) + 1e-3 * (t >= stop)
     values = {"t": t, "omega": omega, "phi": np.cumsum(omega) * 1e-2, "y": 1e-3 * np.sin(t * 50) - 0.1}
@@ -152,7 +153,9 @@ def test_the_table_has_the_summarys_numbers_as_the_main_job_prints_them():
     for number, o in RUNS:
         printed = str(o.summary)
         for name, cells in by_name.items():
-            if name != "loop's wall time":
+            if cells[number - 1] == "—":  # what the run did not measure, the summary says why
+                assert f"{name}: not " in printed, (name, printed)
+            elif name != "loop's wall time":
                 assert cells[number - 1] in printed, (name, cells, printed)
     assert by_name["steady A_y"] == [f"{0.003 + 0.002:.5f}", f"{0.003 + 0.004:.5f}"]
     assert by_name["peak motor moment"] == ["60.0", "60.0"]
