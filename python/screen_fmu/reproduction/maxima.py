@@ -1,10 +1,12 @@
 """What sets the start-up maxima: the start-up and coasting maxima of x, y, alpha (Tables 1–2)
 at four cases when one parameter moves alone over a stated range, each maximum's own scatter
 from a small ensemble of perturbed starts, and which parameters make alpha's start-up maximum
-grow with the feed (`maxima_findings`)."""
+grow with the feed (`maxima_findings`), and the feed profile's study (data/feed_profile.csv,
+`studies.feed_profile`)."""
 
 from screen_fmu.reproduction import maxima_findings, maxima_tables
 from screen_fmu.reproduction.maxima_cases import FULL, MU_STEP, QUANTITIES, REDUCED, T_OFF, spec, spread, stats
+from screen_fmu.studies import feed_profile
 
 
 def layout(ctx):
@@ -58,4 +60,4 @@ def section(ctx):
         + ", ".join(map(str, lay["moved"]))
         + " for each move (their mean); timed in the header."
     )
-    return L + [""] + maxima_findings.findings(a) + maxima_tables.tables(a) + [""]
+    return L + [""] + maxima_findings.findings(a) + maxima_tables.tables(a) + feed_profile.lines() + [""]
