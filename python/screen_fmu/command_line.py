@@ -54,6 +54,8 @@ COMMANDS = [
     Command("drive-curves", "screen_fmu.studies.drive_curves", "the drive models' static curves (checkout)"),
     Command("work-precision", "screen_fmu.studies.work_precision", "the integrators' work and precision (checkout)"),
     Command("fmu-speed", "screen_fmu.studies.fmu_speed", "the screen FMU's real-time factors through fmpy"),
+    Command("layout-convergence", "screen_fmu.studies.layout_convergence", "the figures against the feed layout"),
+    Command("feed-profile", "screen_fmu.studies.feed_profile", "alpha's start-up maximum against the feed profile"),
     Command("libcosim", "screen_fmu.libcosim", "the pair on libcosim (the libcosim extra)"),
     Command("serve", "screen_fmu.explorer.serve", "the explorer: the pair from a local web page (the explorer extra)"),
 ]

@@ -7,17 +7,18 @@ same centre as the inlet-heavy profile), which separates the profile from the sh
 feed's centre; and the growth of alpha_max from 0 to 30 % feed. The Kloss drive from rest,
 supply off at 15 s, each run stopped there (`layout_convergence.at_switch_off`).
 
-Writes data/feed_profile.csv, which the reproduction's section "What sets the start-up maxima"
-prints (`lines`), and prints the same table.
+Writes OUT/feed_profile.csv (OUT: ./out unless --out names it; `--out data` in a checkout
+replaces data/feed_profile.csv, which the reproduction's section "What sets the start-up
+maxima" prints, `lines`) and prints the same table.
 
-    python -m screen_fmu.studies.feed_profile [--members 5]
+    screen-fmu feed-profile [--members 5] [--out DIR]
 """
 
-import argparse
 import csv
 
 from screen_fmu import paper
-from screen_fmu.paths import DATA, MOTOR_FMU, SCREEN_FMU
+from screen_fmu.command_line import out_option, parser
+from screen_fmu.paths import DATA, fmu_path
 from screen_fmu.reproduction.maxima_cases import ENSEMBLE, spec, stats
 from screen_fmu.reproduction.maxima_findings import FED, FEEDLESS, growth
 from screen_fmu.reproduction.plan import key
@@ -37,12 +38,12 @@ FIELDS = ["profile", "m_n", "feed", "alpha_start", "alpha_start_sd", "members"]
 def measure(members):
     """The rows of data/feed_profile.csv: each profile, unbalance and feed with alpha's start-up
     maximum (rad), its standard deviation over the members and their number."""
-    rows = []
+    rows, fmus = [], (fmu_path(), fmu_path("InductionMotor"))
     for label, move in PROFILES:
         for m_n in paper.UNBALANCES:
             for feed in paper.FEEDS:
                 specs = [spec(m_n, feed, i, move) for i in members]
-                results = {key(s): at_switch_off((SCREEN_FMU, MOTOR_FMU), s) for s in specs}
+                results = {key(s): at_switch_off(fmus, s) for s in specs}
                 mean, sd = stats(results, m_n, feed, members, move, quantities=("alpha_start",))["alpha_start"]
                 rows.append([label, m_n, feed, mean, sd, len(members)])
     return rows
@@ -74,7 +75,7 @@ def lines(path=PROFILE_CSV):
         "in mrad (the ensemble's mean) from 0 to 40 % feed and its growth from 0 to 30 % (the paper: "
         + ", ".join(f"{ref[m]:.2f} at {m:.0f} kg" for m in ms)
         + "); the even profile at d0 = +0.3 m has the inlet-heavy profile's centre of the feed. From "
-        "data/feed_profile.csv, written by `python -m screen_fmu.studies.feed_profile`:",
+        "data/feed_profile.csv, written by `screen-fmu feed-profile --out data`:",
         "",
         "| profile | m_n | " + " | ".join(f"{100 * f:.0f} %" for f in feeds) + " | 30 % / 0 % |",
         "|---|---|" + "---|" * len(feeds) + "---|",
@@ -87,18 +88,17 @@ def lines(path=PROFILE_CSV):
     return out
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None, prog=None):
+    p = parser(prog, __doc__)
     p.add_argument("--members", type=int, default=len(ENSEMBLE), help="ensemble members per case (0, 1, …)")
+    out_option(p, PROFILE_CSV.name)
     args = p.parse_args(argv)
     rows = measure(list(range(args.members)))
-    with open(PROFILE_CSV, "w", newline="") as f:
+    args.out.mkdir(parents=True, exist_ok=True)
+    path = args.out / PROFILE_CSV.name
+    with open(path, "w", newline="") as f:
         writer = csv.writer(f, lineterminator="\n")
         writer.writerow(FIELDS)
         writer.writerows([r[:3] + [f"{r[3]:.9g}", f"{r[4]:.3g}", r[5]] for r in rows])
-    print("\n".join(lines()))
-    print(f"wrote {PROFILE_CSV}")
-
-
-if __name__ == "__main__":
-    main()
+    print("\n".join(lines(path)))
+    print(f"wrote {path}")

@@ -8,15 +8,19 @@ figure here is read. The contact stiffnesses k0, k1 are per column (one contact 
 columns make a bed C/4 times as stiff as the 4 × 4's: a second run of the columns scales k0 and
 k1 by 4/C, the stiffness per length of riddle of the 4 × 4. Prints the Markdown tables of
 docs/model.md, "Convergence in the layout".
-Needs each layout's FMU (`scripts/build-fmus --layout CxL`; 4 × 4 is the default FMU).
+Needs each layout's FMU (`scripts/build-fmus --layout CxL` in a checkout writes
+target/fmu/SuspendedScreen_CxL.fmu; 4 × 4 is the default FMU), from the folder `--fmus` names
+or where the package finds its FMUs (`paths.fmu_path`).
 
-    python -m screen_fmu.studies.layout_convergence [--members 5]
+    screen-fmu layout-convergence [--members 5] [--fmus DIR]
 """
 
-import argparse
 import statistics
+from pathlib import Path
 
-from screen_fmu.paths import FMU_DIR, MOTOR_FMU, SCREEN_FMU
+from screen_fmu.command_line import parser
+from screen_fmu.errors import ScreenFmuError
+from screen_fmu.paths import FMU_DIR, fmu_path
 from screen_fmu.reproduction.cosim import cosimulate, screen_parameters
 from screen_fmu.reproduction.maxima_cases import ENSEMBLE, T_OFF, spec
 from screen_fmu.summary import Summary
@@ -35,11 +39,11 @@ FIGURES = [
 ]
 
 
-def layout_path(columns, layers):
-    """The screen FMU of a layout: the default one for 4 × 4."""
+def layout_path(columns, layers, folder=FMU_DIR):
+    """The screen FMU of a layout in `folder`: the default one (wherever the package finds it) for 4 × 4."""
     if (columns, layers) == (4, 4):
-        return SCREEN_FMU
-    return FMU_DIR / f"SuspendedScreen_{columns}x{layers}.fmu"
+        return fmu_path()
+    return folder / f"SuspendedScreen_{columns}x{layers}.fmu"
 
 
 def at_switch_off(fmus, case):
@@ -50,13 +54,19 @@ def at_switch_off(fmus, case):
     return Summary.of(record, T_OFF, screen_parameters(case, fmus[0])).flat()
 
 
-def missing(layouts):
-    return [layout_path(c, n) for c, n in layouts if not layout_path(c, n).exists()]
+def check_built(layouts, folder):
+    """A ScreenFmuError naming the layouts whose FMU is missing and the command that builds them."""
+    absent = [f"{c}x{n}" for c, n in layouts if not layout_path(c, n, folder).exists()]
+    if absent:
+        raise ScreenFmuError(
+            f"no SuspendedScreen_{{{','.join(absent)}}}.fmu in {folder}: build them in a checkout with "
+            "scripts/build-fmus " + " ".join(f"--layout {a}" for a in absent)
+        )
 
 
 def ensemble_means(fmu, members, m_n=M_N, feed=FEED, move=None):
     """Mean and standard deviation of every figure over the ensemble `members`."""
-    runs = [at_switch_off((fmu, MOTOR_FMU), spec(m_n, feed, i, move)) for i in members]
+    runs = [at_switch_off((fmu, fmu_path("InductionMotor")), spec(m_n, feed, i, move)) for i in members]
     return {q: (statistics.fmean(r[q] for r in runs), statistics.pstdev(r[q] for r in runs)) for q in runs[0]}
 
 
@@ -83,22 +93,19 @@ def table(rows):
     return lines
 
 
-def main(argv=None):
-    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+def main(argv=None, prog=None):
+    p = parser(prog, __doc__)
     p.add_argument("--members", type=int, default=len(ENSEMBLE), help="ensemble members per layout (0, 1, …)")
+    p.add_argument("--fmus", type=Path, default=FMU_DIR, help=f"folder of the layouts' FMUs (default: {FMU_DIR})")
     args = p.parse_args(argv)
-    absent = missing(COLUMNS + LAYERS)
-    if absent:
-        names = " ".join(f"--layout {f.stem.split('_')[1]}" for f in absent)
-        raise SystemExit(f"missing {', '.join(map(str, absent))}: run scripts/build-fmus {names}")
+    check_built(COLUMNS + LAYERS, args.fmus)
     members = range(args.members)
-    rows = [[((c, n), ensemble_means(layout_path(c, n), members)) for c, n in group] for group in (COLUMNS, LAYERS)]
+    rows = [
+        [((c, n), ensemble_means(layout_path(c, n, args.fmus), members)) for c, n in group]
+        for group in (COLUMNS, LAYERS)
+    ]
     print("The FMUs' defaults (k0, k1 per column):\n")
     print("\n".join(table(rows)))
-    rows = [[((c, n), ensemble_means(layout_path(c, n), members, move=per_length(c))) for c, n in COLUMNS]]
+    rows = [[((c, n), ensemble_means(layout_path(c, n, args.fmus), members, move=per_length(c))) for c, n in COLUMNS]]
     print("\nk0, k1 scaled by 4/C (the 4 × 4's stiffness per length of riddle):\n")
     print("\n".join(table(rows)))
-
-
-if __name__ == "__main__":
-    main()
