@@ -80,11 +80,19 @@ def lines(path=PROFILE_CSV):
         "| profile | m_n | " + " | ".join(f"{100 * f:.0f} %" for f in feeds) + " | 30 % / 0 % |",
         "|---|---|" + "---|" * len(feeds) + "---|",
     ]
+    grown = {}
     for p in profiles:
         for m in ms:
-            by_case = {(m, f): {"alpha_start": found[(p, m, f)][0]} for f in feeds}
+            grown[(p, m)] = growth({(m, f): {"alpha_start": found[(p, m, f)][0]} for f in feeds}, m)
             cells = [f"{1e3 * found[(p, m, f)][0]:.3f}" for f in feeds]
-            out.append(f"| {p} | {m:.0f} kg | " + " | ".join(cells) + f" | {growth(by_case, m):.2f} |")
+            out.append(f"| {p} | {m:.0f} kg | " + " | ".join(cells) + f" | {grown[(p, m)]:.2f} |")
+    nearest = {m: min(profiles, key=lambda p, m=m: abs(grown[(p, m)] - ref[m])) for m in ms}
+    out += [
+        "",
+        "Nearest the paper's growth: "
+        + "; ".join(f"at {m:.0f} kg {nearest[m]} ({grown[(nearest[m], m)]:.2f} against {ref[m]:.2f})" for m in ms)
+        + ".",
+    ]
     return out
 
 
