@@ -15,17 +15,20 @@ command that builds it):
 import csv
 import ctypes
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
+from conftest import built
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import FMU2Slave, defaultCallbacks, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
 from fmpy.logging import addLoggerProxy
 
-from conftest import built
 from screen_fmu import master
+from screen_fmu.pair import open_pair
 from screen_fmu.paths import FMU_DIR, ROOT
-from screen_fmu.reproduction.cosim import coupled, schedule, screen_parameters
+from screen_fmu.reproduction.cosim import case_of
+from screen_fmu.reproduction.plan import transient_spec
 from screen_fmu.slave import Slave, start_values
 
 
@@ -60,16 +63,19 @@ def regime(gamma):
 
 
 def hop_record(m_n):
-    """The 1 × 1 screen with 0.1 % plastic feed (R = 0) on the Kloss drive from rest to the
-    steady window, then every FINE over WINDOW seconds: its Record and the screen's parameters."""
-    fmus = (layout_fmu("1x1"), built("InductionMotor"))
-    spec = {"m_n": m_n, "feed": 0.001, "params": {"R": 0.0}}
-    with coupled(fmus, spec, 15.0) as (screen, motor, drive):
-        coarse = schedule(fmus, drive, STEADY_FROM)
+    """The 1 × 1 screen with 0.1 % plastic feed (R = 0) on the reproduction's Kloss drive from
+    rest to the steady window, then every FINE over WINDOW seconds: its Record and the screen's
+    parameters."""
+    screen_fmu, motor_fmu = layout_fmu("1x1"), built("InductionMotor")
+    defaults = (start_values(screen_fmu), start_values(motor_fmu))
+    spec = transient_spec(m_n, 0.001, 15.0, {"params": {"R": 0.0}})
+    case = replace(case_of(spec, defaults, STEADY_FROM + WINDOW, 15.0), fmu=screen_fmu, motor_fmu=motor_fmu)
+    with open_pair(case) as pair:
+        coarse = pair.points(replace(case, stop=STEADY_FROM))
         points = np.concatenate([coarse, STEADY_FROM + FINE * np.arange(1, round(WINDOW / FINE) + 1)])
-        run = master.Cosimulation(screen, motor, points, derivatives=True, extra=["y_sieve1", "y_11", "F_sieve"])
-        record = run.go()
-    return record, screen_parameters(spec, fmus[0])
+        extra = ["y_sieve1", "y_11", "F_sieve"]
+        record = master.Cosimulation(pair.screen, pair.motor, points, derivatives=True, extra=extra).go()
+        return record, pair.screen_parameters
 
 
 class SieveFit:

@@ -15,6 +15,7 @@ maxima" prints, `lines`) and prints the same table.
 """
 
 import csv
+from types import SimpleNamespace
 
 from screen_fmu import paper
 from screen_fmu.command_line import out_option, parser
@@ -38,12 +39,12 @@ FIELDS = ["profile", "m_n", "feed", "alpha_start", "alpha_start_sd", "members"]
 def measure(members):
     """The rows of data/feed_profile.csv: each profile, unbalance and feed with alpha's start-up
     maximum (rad), its standard deviation over the members and their number."""
-    rows, fmus = [], (fmu_path(), fmu_path("InductionMotor"))
+    rows, screen_fmu = [], fmu_path()
     for label, move in PROFILES:
         for m_n in paper.UNBALANCES:
             for feed in paper.FEEDS:
                 specs = [spec(m_n, feed, i, move) for i in members]
-                results = {key(s): at_switch_off(fmus, s) for s in specs}
+                results = {key(s): SimpleNamespace(**at_switch_off(screen_fmu, s)) for s in specs}
                 mean, sd = stats(results, m_n, feed, members, move, quantities=("alpha_start",))["alpha_start"]
                 rows.append([label, m_n, feed, mean, sd, len(members)])
     return rows

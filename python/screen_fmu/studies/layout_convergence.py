@@ -16,13 +16,15 @@ or where the package finds its FMUs (`paths.fmu_path`).
 """
 
 import statistics
+from dataclasses import replace
 from pathlib import Path
 
 from screen_fmu.command_line import parser
 from screen_fmu.errors import ScreenFmuError
 from screen_fmu.paths import FMU_DIR, fmu_path
-from screen_fmu.reproduction.cosim import cosimulate, screen_parameters
+from screen_fmu.reproduction.cosim import case_of, cosimulate
 from screen_fmu.reproduction.maxima_cases import ENSEMBLE, T_OFF, spec
+from screen_fmu.slave import start_values
 from screen_fmu.summary import Summary
 
 M_N, FEED = 11.0, 0.2
@@ -46,12 +48,14 @@ def layout_path(columns, layers, folder=FMU_DIR):
     return folder / f"SuspendedScreen_{columns}x{layers}.fmu"
 
 
-def at_switch_off(fmus, case):
-    """The reproduction's transient `case` (a spec) run from rest to its switch-off: the figures
-    of `summary.Summary` read there (steady over the 2 s before it, start-up maxima)."""
-    fmus = tuple(str(f) for f in fmus)
-    record = cosimulate(fmus, case, T_OFF, T_OFF)
-    return Summary.of(record, T_OFF, screen_parameters(case, fmus[0])).flat()
+def at_switch_off(screen_fmu, case):
+    """The reproduction's transient `case` (a spec) on the screen FMU `screen_fmu` run from rest
+    to its switch-off: the figures of `summary.Summary` read there (steady over the 2 s before
+    it, start-up maxima), as the reproduction reads a transient's."""
+    motor_fmu = fmu_path("InductionMotor")
+    defaults = (start_values(screen_fmu), start_values(motor_fmu))
+    run = replace(case_of(case, defaults, T_OFF, T_OFF), fmu=screen_fmu, motor_fmu=motor_fmu)
+    return Summary.of(cosimulate(run), T_OFF, run.screen_parameters()).flat()
 
 
 def check_built(layouts, folder):
@@ -65,9 +69,9 @@ def check_built(layouts, folder):
 
 
 def ensemble_means(fmu, members, m_n=M_N, feed=FEED, move=None):
-    """Mean and standard deviation of every figure over the ensemble `members`."""
-    runs = [at_switch_off((fmu, fmu_path("InductionMotor")), spec(m_n, feed, i, move)) for i in members]
-    return {q: (statistics.fmean(r[q] for r in runs), statistics.pstdev(r[q] for r in runs)) for q in runs[0]}
+    """Mean and standard deviation of each of FIGURES over the ensemble `members`."""
+    runs = [at_switch_off(fmu, spec(m_n, feed, i, move)) for i in members]
+    return {q: (statistics.fmean(r[q] for r in runs), statistics.pstdev(r[q] for r in runs)) for q, _, _ in FIGURES}
 
 
 def per_length(columns):
