@@ -10,7 +10,8 @@ command that builds it):
   is the default 4 × 4's rest state (and that of the reference result packaged before profiles
   existed); an uneven profile pitches the body as the moment balance of the ropes says;
 - a state of one layout refused by another, naming both;
-- feed shares that do not sum to 1, or a negative one, refused when initialization ends."""
+- feed shares that do not sum to 1 refused when initialization ends, naming the sum; a negative
+  share refused as it is set (below its range), naming it."""
 
 import csv
 import ctypes
