@@ -3,7 +3,7 @@ package reads (scripts/build-wheel runs it after scripts/build-fmus):
 
 - a copy of python/, pyproject.toml and README.md in a temporary folder, with the carried files
   in python/screen_fmu/carried/: SuspendedScreen.fmu, InductionMotor.fmu and ScreenDrive.ssp
-  from FMU_DIR, data/paper.csv, data/presets.csv and scripts/osp/OspSystemStructure.xml;
+  from FMU_DIR, data/paper.csv, data/presets.csv, data/feed_profile.csv and scripts/osp/OspSystemStructure.xml;
 - its wheel (pip wheel), tagged py3-none-PLATFORMS, where PLATFORMS are those every FMU holds
   binaries for: its linux64 library as manylinux_2_N_<machine>, N the newest glibc symbol
   version the libraries need, and win_amd64 for binaries/win64; written to WHEEL_DIR in place
@@ -23,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 FMUS = ("SuspendedScreen.fmu", "InductionMotor.fmu")
 SSP = "ScreenDrive.ssp"
-DATA = ("data/paper.csv", "data/presets.csv", "scripts/osp/OspSystemStructure.xml")
+DATA = ("data/paper.csv", "data/presets.csv", "data/feed_profile.csv", "scripts/osp/OspSystemStructure.xml")
 SOURCES = ("python", "pyproject.toml", "README.md")
 # ELF e_machine -> the machine in a manylinux tag
 MACHINES = {62: "x86_64", 183: "aarch64"}
