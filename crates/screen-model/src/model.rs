@@ -4,6 +4,11 @@ use crate::feed::Stack;
 use crate::params::{ParamError, Params};
 use crate::state::{COLUMNS, CONTACTS, LAYERS};
 
+/// The area of one column's contacts against one of the paper's four columns, whose contacts
+/// `k0` and `k1` give: a column covers 1/C of the riddle, and a contact's stiffness goes with
+/// its area, so that the bed as a whole is as stiff in every layout (1 for the paper's 4 × 4).
+const COLUMN_AREA: f64 = 4.0 / COLUMNS as f64;
+
 /// A validated machine: parameters and the constants every right-hand side needs.
 #[derive(Clone, Debug)]
 pub struct Model {
@@ -20,7 +25,8 @@ pub struct Model {
     /// The blocks of n = 1..L elements of each column and of layers.
     pub elements: [Stack; COLUMNS],
     pub layers: Stack,
-    /// `kc` of each contact level: `k0` under layer 1, `k1` between layers, N/m.
+    /// `kc` of each contact level: `k0` under layer 1, `k1` between layers, scaled by a
+    /// column's share of the paper's contact area, `4/C`, N/m.
     pub kc: [f64; LAYERS],
     /// `p_j`: lever of feed column j about `c_o`, m.
     pub lever: [f64; COLUMNS],
@@ -48,7 +54,7 @@ impl Model {
             m_layer,
             elements: m_elem.map(Stack::of),
             layers: Stack::of(m_layer),
-            kc: std::array::from_fn(|c| if c == 0 { p.k0 } else { p.k1 }),
+            kc: std::array::from_fn(|c| COLUMN_AREA * if c == 0 { p.k0 } else { p.k1 }),
             lever: p.p(),
             eps_v: 1e-10,
             eps_f: 1e-7 * (p.m_feed() / CONTACTS as f64) * p.g,

@@ -4,9 +4,10 @@ maxima of Table 1 (x, y, alpha, as the reproduction reads them at the switch-off
 the mean over the reproduction's ensemble of perturbed starts (`maxima_cases.member`), with its
 change from the next coarser layout. The Kloss drive from rest, supply off at 15 s, as the
 reproduction's transients (`reproduction.cosim`); the run stops at the switch-off, where every
-figure here is read. The contact stiffnesses k0, k1 are per column (one contact each), so C
-columns make a bed C/4 times as stiff as the 4 × 4's: a second run of the columns scales k0 and
-k1 by 4/C, the stiffness per length of riddle of the 4 × 4. Prints the Markdown tables of
+figure here is read. A layout's contacts have k0, k1 times 4/C, their share of the paper's
+contact area (docs/model.md, "Layouts"), so that the bed is as stiff in every layout: a second
+run of the columns scales k0 and k1 by C/4, each contact as stiff as the 4 × 4's whatever its
+area, to show what that scaling does. Prints the Markdown tables of
 docs/model.md, "Convergence in the layout".
 Needs each layout's FMU (`scripts/build-fmus --layout CxL` in a checkout writes
 target/fmu/SuspendedScreen_CxL.fmu; 4 × 4 is the default FMU), from the folder `--fmus` names
@@ -74,9 +75,9 @@ def ensemble_means(fmu, members, m_n=M_N, feed=FEED, move=None):
     return {q: (statistics.fmean(r[q] for r in runs), statistics.pstdev(r[q] for r in runs)) for q, _, _ in FIGURES}
 
 
-def per_length(columns):
-    """The move that keeps the bed's stiffness per length of riddle at the 4 × 4's."""
-    return {"scale": {"k0": 4 / columns, "k1": 4 / columns}}
+def per_contact(columns):
+    """The move that gives each contact the 4 × 4's stiffness, undoing the layout's area scaling."""
+    return {"scale": {"k0": columns / 4, "k1": columns / 4}}
 
 
 def table(rows):
@@ -108,8 +109,8 @@ def main(argv=None, prog=None):
         [((c, n), ensemble_means(layout_path(c, n, args.fmus), members)) for c, n in group]
         for group in (COLUMNS, LAYERS)
     ]
-    print("The FMUs' defaults (k0, k1 per column):\n")
+    print("The FMUs' defaults (each contact 4/C of k0, k1):\n")
     print("\n".join(table(rows)))
-    rows = [[((c, n), ensemble_means(layout_path(c, n, args.fmus), members, move=per_length(c))) for c, n in COLUMNS]]
-    print("\nk0, k1 scaled by 4/C (the 4 × 4's stiffness per length of riddle):\n")
+    rows = [[((c, n), ensemble_means(layout_path(c, n, args.fmus), members, move=per_contact(c))) for c, n in COLUMNS]]
+    print("\nk0, k1 scaled by C/4 (each contact as stiff as the 4 × 4's):\n")
     print("\n".join(table(rows)))
