@@ -120,6 +120,13 @@ fn values_are_checked_when_set() {
             let i = fmu.initialized("inputs");
             assert_error(&i, i.set_real(&[input], &[value]), &expected);
         }
+        let (parameter, _, _) = s.invalid[0];
+        let i = fmu.instantiate("range");
+        assert_error(
+            &i,
+            i.set_real(&[fmu.vr(parameter)], &[-1.0]),
+            &format!("variable {parameter} = -1 is outside its range [0, inf]"),
+        );
         let i = fmu.instantiate("enumeration");
         let (name, range) = s.enumeration;
         assert_error(

@@ -18,7 +18,7 @@ pub struct Subject {
     /// An Integer or Enumeration parameter and its declared range as the FMU's message writes it.
     pub enumeration: (&'static str, &'static str),
     /// Parameters that pass the declared range but describe no model: name, value, the name
-    /// the message gives.
+    /// the message gives. The first declares `min = 0`: below it, a value is refused when set.
     pub invalid: &'static [(&'static str, f64, &'static str)],
     /// Start values that select each model the FMU holds (a dependency under one of them is a
     /// dependency of the FMU); the tests take each under each of `programs`
@@ -55,11 +55,13 @@ pub const SUBJECTS: [Subject; 2] = [
         fixed: ("m_n", 20.0),
         enumeration: ("integrator", "[1, 2]"),
         invalid: &[
-            ("m_o", -1.0, "m_o"),
-            ("feed_ratio", 1.5, "feed_ratio"),
+            // The declared ranges close the open bounds: 0 passes them, and is refused here.
+            ("m_o", 0.0, "m_o"),
+            ("feed_ratio", 0.0, "feed_ratio"),
             // tan(beta) > mu: the feed slides off the resting riddle.
             ("beta", 0.41, "beta"),
-            ("R", 2.0, "R"),
+            // d2 must exceed d1 (0.3 m).
+            ("d2", 0.2, "d2"),
             ("tolerance", 0.0, "tolerance"),
         ],
         models: &[&[], &[("integrator", 2.0)], &[("integrator", 2.0), ("literal_friction", 1.0)]],
@@ -75,11 +77,11 @@ pub const SUBJECTS: [Subject; 2] = [
         enumeration: ("drive_model", "[1, 3]"),
         // The default drive is the double cage: its own constants are checked.
         invalid: &[
-            ("double_R_s", -1.0, "R_s"),
+            ("double_R_s", 0.0, "R_s"),
             ("double_L_m", 0.0, "L_m"),
             ("double_R_r2", 0.0, "R_r2"),
             ("f", 0.0, "f"),
-            ("U", -380.0, "U"),
+            ("U", 0.0, "U"),
             ("t_off", -1.0, "t_off"),
         ],
         // The Kloss law turning (at standstill its moment is the same for every omega_s, and

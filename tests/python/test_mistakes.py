@@ -31,9 +31,10 @@ def scenario_file(tmp_path, given):
 
 # (what the user did, the call, the texts its error must name)
 MISTAKES = [
-    ("--feed 2", lambda _: run(DEFAULT.with_screen({"feed_ratio": 2.0})), ["feed_ratio = 2", "(0, 1]"]),
+    # Outside the declared range: refused before the FMU sees it, with the range.
+    ("--feed 2", lambda _: run(DEFAULT.with_screen({"feed_ratio": 2.0})), ["feed_ratio = 2", "[0, 1]"]),
     ("--feed 0", lambda _: run(DEFAULT.with_screen({"feed_ratio": 0.0})), ["feed_ratio = 0", "(0, 1]"]),
-    ("--unbalance -1", lambda _: run(DEFAULT.with_screen({"m_n": -1.0})), ["m_n = -1", "positive"]),
+    ("--unbalance -1", lambda _: run(DEFAULT.with_screen({"m_n": -1.0})), ["m_n = -1", "[0, inf]"]),
     ("--t-off -5", lambda _: run(replace(DEFAULT, supply=Supply(t_off=-5.0))), ["InductionMotor", "t_off = -5"]),
     ("--step 0", lambda _: Steps.fixed(0.0), ["step = 0.0 s", "greater than 0"]),
     ("--step -0.01", lambda _: Steps.fixed(-0.01), ["step = -0.01 s", "greater than 0"]),
@@ -84,7 +85,7 @@ MISTAKES = [
     (
         "libcosim with --feed 2",
         lambda _: libcosim.run(1_000_000, 1.0, {"feed_ratio": 2.0}, {"drive_model": 2}),
-        ["feed_ratio = 2", "(0, 1]"],
+        ["feed_ratio = 2", "[0, 1]"],
     ),
     ("libcosim with --stop -1", lambda _: libcosim.run(1_000_000, -1.0), ["stop = -1.0 s"]),
 ]
@@ -120,7 +121,7 @@ def test_libcosims_refusal_leaves_the_process_alive(fmu_path, motor_path):
     code += "except ValueError as e:\n    print('refused:', e)\n"
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=os.environ, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert "refused: SuspendedScreen.fmu:" in done.stdout and "feed_ratio = 2" in done.stdout
+    assert "refused: SuspendedScreen: feed_ratio = 2.0 must lie in [0, 1]" in done.stdout, done.stdout
 
 
 # Runs cut short: (the case, texts the summary must hold, texts it must not)
