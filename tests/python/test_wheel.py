@@ -57,7 +57,14 @@ def test_the_wheel_is_tagged_with_the_platforms_of_the_fmus_binaries(installed, 
     assert platforms[1:] == (["win_amd64"] if win64 else []), wheel.name
     with zipfile.ZipFile(wheel) as z:
         carried = {n.removeprefix("screen_fmu/carried/") for n in z.namelist() if n.startswith("screen_fmu/carried/")}
-    names = {"SuspendedScreen.fmu", "InductionMotor.fmu", "ScreenDrive.ssp", "paper.csv", "presets.csv", "feed_profile.csv"}
+    names = {
+        "SuspendedScreen.fmu",
+        "InductionMotor.fmu",
+        "ScreenDrive.ssp",
+        "paper.csv",
+        "presets.csv",
+        "feed_profile.csv",
+    }
     assert carried == names | {"OspSystemStructure.xml"}
 
 
