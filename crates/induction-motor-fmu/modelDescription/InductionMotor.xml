@@ -158,14 +158,14 @@
       <Unknown index="2" dependencies="1"/>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies="1"/>
-      <Unknown index="32" dependencies=""/>
+      <Unknown index="32" dependencies="1"/>
       <Unknown index="33" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="2" dependencies="1 5 6 7 8 9 11 12 13 14 15 16 17 19 20 21"/>
       <Unknown index="3" dependencies=""/>
       <Unknown index="4" dependencies="1 5 6 7 8 9 13 14 15"/>
-      <Unknown index="32" dependencies=""/>
+      <Unknown index="32" dependencies="1 5 6 7 8 9 11 12 13 14 15 16 17 19 20 21"/>
       <Unknown index="33" dependencies=""/>
     </InitialUnknowns>
   </ModelStructure>
