@@ -4,12 +4,16 @@
 - no workspace crate depends on an FMU crate, a cdylib that exports fmi2* functions (linking
   one into another crate would export its FMI functions from there too; fuzz/ is its own
   workspace and exempt): the crates share code through the library crates instead;
-- the README's layout names every crate under crates/ and every top-level folder.
+- the README's layout names every crate under crates/ and every top-level folder;
+- no Python function (python/, scripts/, tests/python/) and no `macro_rules!` body of the Rust
+  sources is longer than MAX_LINES lines of code (blank and comment-only lines not counted, as
+  clippy's `too_many_lines` counts a Rust function, which it checks at the same bound).
 
 It prints the problems found and exits 1 if there are any.
 """
 
 import argparse
+import ast
 import json
 import re
 import subprocess
@@ -18,6 +22,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 BUILD_OUTPUT = ("target", "out")
+MAX_LINES = 60
+PYTHON_FOLDERS = ("python/", "scripts/", "tests/python/")
+MACRO = re.compile(r"^\s*(?:#\[macro_export\]\s*)?macro_rules!\s*(\w+)\s*\{", re.M)
 
 
 def git_files():
@@ -91,17 +98,68 @@ def layout_gaps(files):
     return [f"README.md's layout does not name {name}/" for name in sorted((folders | crates) - named)]
 
 
+def code_lines(lines, comment):
+    """How many of `lines` hold code: neither blank nor only a comment starting with `comment`."""
+    return sum(1 for line in lines if line.strip() and not line.strip().startswith(comment))
+
+
+def long_python_functions(path):
+    """`file:line name: N lines` of each function of the Python file at `path` over MAX_LINES."""
+    lines = (ROOT / path).read_text().splitlines()
+    return [
+        f"{path}:{node.lineno} {node.name}: {length} lines of code (at most {MAX_LINES})"
+        for node in ast.walk(ast.parse("\n".join(lines), filename=path))
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef)
+        and (length := code_lines(lines[node.lineno - 1 : node.end_lineno], "#")) > MAX_LINES
+    ]
+
+
+def closing_brace(text, start):
+    """The index of the brace that closes the one at `start` (braces in strings are rare enough in
+    a macro's body to ignore)."""
+    depth = 0
+    for index in range(start, len(text)):
+        depth += {"{": 1, "}": -1}.get(text[index], 0)
+        if depth == 0:
+            return index
+    return len(text)
+
+
+def long_macros(path):
+    """`file:line name!: N lines` of each `macro_rules!` of the Rust file at `path` over MAX_LINES."""
+    text = (ROOT / path).read_text()
+    found = []
+    for match in MACRO.finditer(text):
+        body = text[match.end() - 1 : closing_brace(text, match.end() - 1) + 1]
+        length = code_lines(body.splitlines(), "//")
+        if length > MAX_LINES:
+            line = text.count("\n", 0, match.start(1)) + 1
+            found.append(f"{path}:{line} {match.group(1)}!: {length} lines of code (at most {MAX_LINES})")
+    return found
+
+
+def long_functions(files):
+    python = [f for f in files if f.endswith(".py") and f.startswith(PYTHON_FOLDERS)]
+    rust = [f for f in files if f.endswith(".rs") and "macro_rules!" in (ROOT / f).read_text()]
+    return [problem for f in python for problem in long_python_functions(f)] + [
+        problem for f in rust for problem in long_macros(f)
+    ]
+
+
 def main():
     argparse.ArgumentParser(
         prog=sys.argv[0], description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     ).parse_args()
     files = git_files()
-    problems = tracked_build_output(files) + dependencies_on_fmus() + layout_gaps(files)
+    problems = tracked_build_output(files) + long_functions(files) + dependencies_on_fmus() + layout_gaps(files)
     for problem in problems:
         print(problem, file=sys.stderr)
     if problems:
         sys.exit(1)
-    print("repository: no tracked build output, no dependency on an FMU crate, every folder in the README's layout")
+    print(
+        "repository: no tracked build output, no dependency on an FMU crate, every folder in the README's layout, "
+        f"no Python function or macro over {MAX_LINES} lines"
+    )
 
 
 if __name__ == "__main__":

@@ -71,35 +71,44 @@ def units(roots, used):
     return "\n".join(lines)
 
 
+def component(name, fmu, inputs, outputs, root):
+    """The ssd:Component of one FMU, its connections (to the other components and to the system's
+    outputs), the system's output connectors it shows and the units its connectors use."""
+    types = variables(root)
+    used = set()
+    for v in [*inputs, *outputs]:
+        if types[v][0] != "Real":
+            sys.exit(f"{fmu}.{v} is not a Real")
+        used.update({types[v][1]} - {None})
+    connectors = [connector(v, "input", types[v][1]) for v in inputs]
+    connectors += [connector(v, "output", types[v][1]) for v in outputs]
+    connections = [
+        f'<ssd:Connection startElement="{source}" startConnector="{output}" '
+        f'endElement="{name}" endConnector="{v}"/>'
+        for v, (source, output) in inputs.items()
+    ]
+    shown = []
+    for v in outputs:
+        shown.append(connector(f"{name}_{v}", "output", types[v][1]))
+        connections.append(f'<ssd:Connection startElement="{name}" startConnector="{v}" endConnector="{name}_{v}"/>')
+    element = (
+        f'      <ssd:Component name="{name}" source="resources/{fmu}.fmu" type="application/x-fmu-sharedlibrary">\n'
+        "        <ssd:Connectors>\n" + "".join(f"          {c}\n" for c in connectors) + "        </ssd:Connectors>\n"
+        "      </ssd:Component>\n"
+    )
+    return element, connections, shown, used
+
+
 def system_description():
     roots = {fmu: model_description(fmu) for _, fmu, _, _ in COMPONENTS}
     used = set()
     elements, connections, shown = [], [], []
     for name, fmu, inputs, outputs in COMPONENTS:
-        types = variables(roots[fmu])
-        for v in [*inputs, *outputs]:
-            if types[v][0] != "Real":
-                sys.exit(f"{fmu}.{v} is not a Real")
-            used.update({types[v][1]} - {None})
-        connectors = [connector(v, "input", types[v][1]) for v in inputs]
-        connectors += [connector(v, "output", types[v][1]) for v in outputs]
-        for v, (source, output) in inputs.items():
-            connections.append(
-                f'<ssd:Connection startElement="{source}" startConnector="{output}" '
-                f'endElement="{name}" endConnector="{v}"/>'
-            )
-        for v in outputs:
-            shown.append(connector(f"{name}_{v}", "output", types[v][1]))
-            connections.append(
-                f'<ssd:Connection startElement="{name}" startConnector="{v}" endConnector="{name}_{v}"/>'
-            )
-        elements.append(
-            f'      <ssd:Component name="{name}" source="resources/{fmu}.fmu" type="application/x-fmu-sharedlibrary">\n'
-            "        <ssd:Connectors>\n"
-            + "".join(f"          {c}\n" for c in connectors)
-            + "        </ssd:Connectors>\n"
-            "      </ssd:Component>\n"
-        )
+        element, its_connections, its_shown, its_units = component(name, fmu, inputs, outputs, roots[fmu])
+        elements.append(element)
+        connections += its_connections
+        shown += its_shown
+        used |= its_units
     return f"""<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="{SSD}" xmlns:ssc="{SSC}" xmlns:oms="{OMS}" version="1.0" name="ScreenDrive">
   <!-- Every connector declared here is connected: fmpy 0.3.32's SSP reader gives a declared but

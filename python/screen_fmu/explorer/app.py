@@ -364,6 +364,14 @@ def make_app(catalogue):
     app.explorer = explorer
     app.server.before_request(lambda: refuse_malformed(app.callback_map))
     app.server.register_error_handler(ScreenFmuError, lambda e: (str(e), 400, {"Content-Type": "text/plain"}))
+    form_callbacks(app, explorer, catalogue)
+    run_callback(app, explorer)
+    result_callbacks(app, explorer)
+    return app
+
+
+def form_callbacks(app, explorer, catalogue):
+    """The form's callbacks: the machine's fields of the chosen FMU, each field's message."""
 
     @app.callback(Output("machine-fields", "children"), Input("fmu", "value"), prevent_initial_call=True)
     def machine(fmu):
@@ -380,6 +388,10 @@ def make_app(catalogue):
         texts = texts_of(ctx.inputs_list[0])
         messages = explorer.messages(fmu, texts, choices_of(drive, preset, True))
         return [messages.get(name, "") for name in texts]
+
+
+def run_callback(app, explorer):
+    """The callback of the run, cancel and poll events, and of what an ended run shows."""
 
     @app.callback(
         Output("status", "children"),
@@ -424,6 +436,10 @@ def make_app(catalogue):
         numbers = [{"label": f"#{n}", "value": n} for n, _ in explorer.page(page_id).runs]
         return status, True, False, True, number, overview, run_up, text, table_rows(rows), numbers, number
 
+
+def result_callbacks(app, explorer):
+    """The callbacks of a shown run: its columns' figure over a window, its CSV download."""
+
     @app.callback(
         Output("columns", "figure"),
         Input("columns-run", "value"),
@@ -444,5 +460,3 @@ def make_app(catalogue):
     )
     def download(_, page_id, number):
         return explorer.csv(page_id, number) or no_update
-
-    return app

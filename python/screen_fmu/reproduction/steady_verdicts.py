@@ -9,10 +9,16 @@ from screen_fmu.reproduction.transient_verdicts import Verdict, graded
 
 def verdicts(found):
     """Conclusions 5–7 by number: a `Verdict` as `transient_verdicts.verdicts`."""
-    st = found.steady
-    c = {}
+    return {
+        5: feed_lowers_amplitudes(found.steady),
+        6: feed_steadies_flights(found.steady),
+        7: transport_velocity(found.steady),
+    }
 
-    # 5: steady amplitudes reduced by the feed, more at throw 3.2 (up to 9 %) than at 5.4 (6 %)
+
+def feed_lowers_amplitudes(st):
+    """Conclusion 5: steady amplitudes reduced by the feed, more at throw 3.2 (up to 9 %) than at
+    5.4 (6 %)."""
     red = {}
     parts = []
     for m in paper.UNBALANCES:
@@ -32,9 +38,12 @@ def verdicts(found):
         "lowered more at throw 3.2 than at 5.4": (red[11.0] > red[20.0]) if len(red) == 2 else None,
     }
     decided = [v for v in checks5.values() if v is not None]
-    c[5] = Verdict(graded(decided), "; ".join(parts) + ".", checks5)
+    return Verdict(graded(decided), "; ".join(parts) + ".", checks5)
 
-    # 6: more feed, steadier flights; single-stroke below throw 3.3, double-stroke above
+
+def feed_steadies_flights(st):
+    """Conclusion 6: more feed, steadier flights; single-stroke below throw 3.3, double-stroke
+    above."""
     parts, trend = [], []
     for m in paper.UNBALANCES:
         ds = [(f, st[(m, f)]) for f in paper.FEEDS[1:] if (m, f) in st]
@@ -58,9 +67,12 @@ def verdicts(found):
         v6 = "yes" if ok6 else ("partly" if any(r or k for _, r, k in trend) else "no")
     else:
         v6 = "not run"
-    c[6] = Verdict(v6, "; ".join(parts) + ".", {})
+    return Verdict(v6, "; ".join(parts) + ".", {})
 
-    # 7: transport velocity: at 3.2 rises above 0.1 of feed; at 5.4 first rises, then halves
+
+def transport_velocity(st):
+    """Conclusion 7: transport velocity: at 3.2 rises above 0.1 of feed; at 5.4 first rises, then
+    halves."""
     parts, checks7 = [], {}
     for m in paper.UNBALANCES:
         vs = {f: st[(m, f)].v_transport for f in paper.FEEDS[1:] if (m, f) in st}
@@ -83,5 +95,4 @@ def verdicts(found):
                 checks7["5.4: v first rises (0.1 to 0.2)"] = vs[0.2] > vs[0.1]
                 checks7["5.4: v at 40 % falls to about half the maximum (< 0.7 of it)"] = vs[0.4] < 0.7 * vmax
     decided = list(checks7.values())
-    c[7] = Verdict(graded(decided), "; ".join(parts) + ".", checks7)
-    return c
+    return Verdict(graded(decided), "; ".join(parts) + ".", checks7)

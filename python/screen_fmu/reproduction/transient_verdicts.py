@@ -27,10 +27,16 @@ def strict(decided):
 def verdicts(found):
     """Conclusions 1–4 by number: a `Verdict` (verdict, text, checks) where checks are the ordering
     statements the numbers of this run can decide (None when the run has not the cases)."""
-    tr, ht = found.transient, found.half_turn
-    c = {}
+    return {
+        1: coasting_above_start_up(found.transient),
+        2: feed_lowers_y(found.transient),
+        3: feed_prolongs_coasting(found.transient),
+        4: half_turn_independent_of_feed(found),
+    }
 
-    # 1: amplitudes usually higher in coasting than in start-up, with or without feed
+
+def coasting_above_start_up(tr):
+    """Conclusion 1: amplitudes usually higher in coasting than in start-up, with or without feed."""
     pairs = [(m, f, q) for (m, f) in tr for q in ("x", "y", "alpha")]
     higher = [
         (m, f, q) for (m, f, q) in pairs if tr[(m, f)][f"{q}_coasting"]["mean"] > tr[(m, f)][f"{q}_start_up"]["mean"]
@@ -43,7 +49,7 @@ def verdicts(found):
     fed_higher = [p for p in higher if p[1] > 0.01]
     ok1 = bool(pairs) and len(higher) >= 2 / 3 * len(pairs) and (not fed or len(fed_higher) >= 2 / 3 * len(fed))
     lower = ", ".join(f"{q} at {m:.0f} kg/{100 * f:.0f} %" for (m, f, q) in pairs if (m, f, q) not in higher) or "none"
-    c[1] = Verdict(
+    return Verdict(
         "yes" if ok1 else "no",
         f"coasting maximum above the start-up maximum in {len(higher)} of {len(pairs)} (case, direction) pairs "
         f"({len(fed_higher)} of {len(fed)} with feed); the paper: {len(paper_higher)} of {len(paper_pairs)}. "
@@ -51,7 +57,9 @@ def verdicts(found):
         {"coasting above start-up in most pairs": ok1 if pairs else None},
     )
 
-    # 2: feed lowers the y maxima of the transient resonance, up to 2x in coasting
+
+def feed_lowers_y(tr):
+    """Conclusion 2: feed lowers the y maxima of the transient resonance, up to 2x in coasting."""
     parts, checks2 = [], []
     for m in paper.UNBALANCES:
         if (m, 0.001) in tr and (m, 0.4) in tr:
@@ -70,11 +78,13 @@ def verdicts(found):
                 f"start-up factor {ratio_s:.2f} (paper {prs:.2f})"
             )
     ok2 = bool(checks2) and all(checks2)
-    c[2] = Verdict(
+    return Verdict(
         strict(checks2), "; ".join(parts) + ".", {"fed coasting y_max below unfed": ok2 if checks2 else None}
     )
 
-    # 3: x and alpha not explicitly influenced; coasting prolonged by the feed
+
+def feed_prolongs_coasting(tr):
+    """Conclusion 3: x and alpha not explicitly influenced; coasting prolonged by the feed."""
     parts, longer = [], []
     for m in paper.UNBALANCES:
         if (m, 0.001) in tr and (m, 0.4) in tr:
@@ -93,9 +103,12 @@ def verdicts(found):
             )
     ok3 = bool(longer) and all(longer)
     checks3 = {"40 % coasts longer than 0 % by more than twice the scatter": ok3 if longer else None}
-    c[3] = Verdict(graded(longer), "; ".join(parts) + ".", checks3)
+    return Verdict(graded(longer), "; ".join(parts) + ".", checks3)
 
-    # 4: feed does not visibly change the first half-turn moment
+
+def half_turn_independent_of_feed(found):
+    """Conclusion 4: feed does not visibly change the first half-turn moment."""
+    ht = found.half_turn
     parts, flat = [], []
     for m in paper.UNBALANCES:
         for resistance in (False, True):
@@ -112,5 +125,4 @@ def verdicts(found):
         parts.append(pair["text"])
     ok4 = bool(flat) and all(flat)
     checks4 = {"half-turn moment independent of the feed (within 0.05 N·m)": ok4 if flat else None}
-    c[4] = Verdict(strict(flat), "; ".join(parts) + ". The paper: spread 0.01 N·m.", checks4)
-    return c
+    return Verdict(strict(flat), "; ".join(parts) + ". The paper: spread 0.01 N·m.", checks4)
