@@ -105,109 +105,18 @@ impl Case<'_> {
             _ => input.below(24),
         };
         match op {
-            0 => {
-                let on = input.bool();
-                let mode = input.below(4);
-                let names: &[&CStr] = match mode {
-                    0 => &[],
-                    1 => input.pick(&[&[c"logStatusError"][..], &[c"logCalls", c"logEvents"], &[c"logStatusFatal"]]),
-                    _ => &[c"logEvents", c"logEverything"],
-                };
-                let pointers: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
-                let (n, p) = if mode == 3 { (2, null()) } else { (pointers.len(), pointers.as_ptr()) };
-                // SAFETY: an array of n strings, or NULL.
-                let s = unsafe { f::fmi2SetDebugLogging(c, c_int::from(on), n, p) };
-                let expect = Expect::Is(if mode < 2 { OK } else { ERROR });
-                if self.call(Function::SetDebugLogging, expect, s)? == Some(OK)
-                    && (mode == 0 || names.contains(&c"logStatusError"))
-                {
-                    self.errors_logged = Some(on);
-                }
-            }
-            1 => {
-                let start = input.pick(&[0.0, 0.0, 1.5, -2.0, f64::NAN, f64::INFINITY]);
-                let stop = input.bool().then(|| start + input.pick(&[1.0, 0.05, 0.0, -1.0, f64::NAN]));
-                let valid = start.is_finite() && stop.is_none_or(|s| s.is_finite() && s >= start);
-                // SAFETY: a live instance.
-                let s = unsafe {
-                    f::fmi2SetupExperiment(c, 0, f64::NAN, start, c_int::from(stop.is_some()), stop.unwrap_or(f64::NAN))
-                };
-                if self.call(Function::SetupExperiment, Expect::Is(if valid { OK } else { ERROR }), s)?.is_some() {
-                    (self.known.now, self.known.stop) = (start, stop);
-                }
-            }
-            2 => {
-                // SAFETY: a live instance.
-                let s = unsafe { f::fmi2EnterInitializationMode(c) };
-                if self.call(Function::EnterInitializationMode, Expect::Is(OK), s)?.is_some() {
-                    self.known.state = State::InitializationMode;
-                }
-            }
-            3 => {
-                // SAFETY: a live instance.
-                let s = unsafe { f::fmi2ExitInitializationMode(c) };
-                let expect = if k.perturbed { Expect::OkOrError } else { Expect::Is(OK) };
-                if self.call(Function::ExitInitializationMode, expect, s)?.is_some() {
-                    self.known.state = State::StepComplete;
-                    self.initial_outputs()?;
-                }
-            }
-            4 => {
-                // SAFETY: a live instance.
-                let s = unsafe { f::fmi2Terminate(c) };
-                if self.call(Function::Terminate, Expect::Is(OK), s)?.is_some() {
-                    self.known.state = State::Terminated;
-                }
-            }
-            5 => {
-                // SAFETY: a live instance.
-                let s = unsafe { f::fmi2Reset(c) };
-                if self.call(Function::Reset, Expect::Is(OK), s)?.is_some() {
-                    self.known = Known::started();
-                }
-            }
+            0 => self.set_debug_logging(input)?,
+            1 => self.setup_experiment(input)?,
+            2..=5 => self.change_mode(op)?,
             6 => self.get(input)?,
             7 | 8 => self.set_real(input)?,
             9 => self.set_discrete(input)?,
             10 => self.get_state(input)?,
-            11 => {
-                let (h, recorded) = self.handle(input);
-                // SAFETY: a live instance; the handle is looked up, never followed.
-                let s = unsafe { f::fmi2SetFMUstate(c, h) };
-                let expect = Expect::Is(if recorded.is_some() { OK } else { ERROR });
-                if self.call(Function::SetFmuState, expect, s)?.is_some() {
-                    self.known = recorded.expect("a live handle");
-                }
-            }
-            12 => {
-                let (mut h, recorded) = self.handle(input);
-                let picked = h as usize;
-                let null_arg = input.below(8) == 0;
-                let ok = !null_arg && (recorded.is_some() || h.is_null());
-                let p: *mut Handle = if null_arg { null_mut() } else { &mut h };
-                // SAFETY: a pointer to a handle, or NULL.
-                let s = unsafe { f::fmi2FreeFMUstate(c, p) };
-                if self.call(Function::FreeFmuState, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
-                    if !null_arg && !h.is_null() {
-                        return Err(format!("fmi2FreeFMUstate left the handle {h:?}, not NULL"));
-                    }
-                    if recorded.is_some() {
-                        self.handles.insert(picked, None);
-                    }
-                }
-            }
+            11 => self.set_fmu_state(input)?,
+            12 => self.free_fmu_state(input)?,
             13 => self.serialize(input)?,
             14 | 15 => self.deserialize(input)?,
-            16 if input.bool() => {
-                // SAFETY: no array is read: directional derivatives are not provided.
-                let s = unsafe { f::fmi2GetDirectionalDerivative(c, null(), 0, null(), 0, null(), null_mut()) };
-                self.call(Function::GetDirectionalDerivative, Expect::Is(ERROR), s)?;
-            }
-            16 => {
-                // SAFETY: no array is read: none of its zero elements.
-                let s = unsafe { f::fmi2GetRealOutputDerivatives(c, null(), 0, null(), null_mut()) };
-                self.call(Function::GetRealOutputDerivatives, Expect::Is(OK), s)?;
-            }
+            16 => self.derivatives(input)?,
             17 => self.input_derivative(input)?,
             18..=20 => self.do_step(input, false)?,
             21 => {
@@ -217,6 +126,127 @@ impl Case<'_> {
             }
             22 => self.status(input)?,
             _ => self.null_component(input)?,
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetDebugLogging` with no, known or unknown categories, or a NULL array.
+    fn set_debug_logging(&mut self, input: &mut Input) -> Result<(), String> {
+        let on = input.bool();
+        let mode = input.below(4);
+        let names: &[&CStr] = match mode {
+            0 => &[],
+            1 => input.pick(&[&[c"logStatusError"][..], &[c"logCalls", c"logEvents"], &[c"logStatusFatal"]]),
+            _ => &[c"logEvents", c"logEverything"],
+        };
+        let pointers: Vec<*const c_char> = names.iter().map(|n| n.as_ptr()).collect();
+        let (n, p) = if mode == 3 { (2, null()) } else { (pointers.len(), pointers.as_ptr()) };
+        // SAFETY: an array of n strings, or NULL.
+        let s = unsafe { f::fmi2SetDebugLogging(self.i.c, c_int::from(on), n, p) };
+        let expect = Expect::Is(if mode < 2 { OK } else { ERROR });
+        if self.call(Function::SetDebugLogging, expect, s)? == Some(OK)
+            && (mode == 0 || names.contains(&c"logStatusError"))
+        {
+            self.errors_logged = Some(on);
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetupExperiment` with valid and invalid start and stop times.
+    fn setup_experiment(&mut self, input: &mut Input) -> Result<(), String> {
+        let start = input.pick(&[0.0, 0.0, 1.5, -2.0, f64::NAN, f64::INFINITY]);
+        let stop = input.bool().then(|| start + input.pick(&[1.0, 0.05, 0.0, -1.0, f64::NAN]));
+        let valid = start.is_finite() && stop.is_none_or(|s| s.is_finite() && s >= start);
+        // SAFETY: a live instance.
+        let s = unsafe {
+            f::fmi2SetupExperiment(self.i.c, 0, f64::NAN, start, c_int::from(stop.is_some()), stop.unwrap_or(f64::NAN))
+        };
+        if self.call(Function::SetupExperiment, Expect::Is(if valid { OK } else { ERROR }), s)?.is_some() {
+            (self.known.now, self.known.stop) = (start, stop);
+        }
+        Ok(())
+    }
+
+    /// The calls that move the instance through its modes: 2 enters and 3 exits
+    /// initialization, 4 terminates, 5 resets.
+    fn change_mode(&mut self, op: usize) -> Result<(), String> {
+        match op {
+            2 => {
+                // SAFETY: a live instance.
+                let s = unsafe { f::fmi2EnterInitializationMode(self.i.c) };
+                if self.call(Function::EnterInitializationMode, Expect::Is(OK), s)?.is_some() {
+                    self.known.state = State::InitializationMode;
+                }
+            }
+            3 => {
+                // SAFETY: a live instance.
+                let s = unsafe { f::fmi2ExitInitializationMode(self.i.c) };
+                let expect = if self.known.perturbed { Expect::OkOrError } else { Expect::Is(OK) };
+                if self.call(Function::ExitInitializationMode, expect, s)?.is_some() {
+                    self.known.state = State::StepComplete;
+                    self.initial_outputs()?;
+                }
+            }
+            4 => {
+                // SAFETY: a live instance.
+                let s = unsafe { f::fmi2Terminate(self.i.c) };
+                if self.call(Function::Terminate, Expect::Is(OK), s)?.is_some() {
+                    self.known.state = State::Terminated;
+                }
+            }
+            _ => {
+                // SAFETY: a live instance.
+                let s = unsafe { f::fmi2Reset(self.i.c) };
+                if self.call(Function::Reset, Expect::Is(OK), s)?.is_some() {
+                    self.known = Known::started();
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// `fmi2SetFMUstate` with a live, freed or unknown handle.
+    fn set_fmu_state(&mut self, input: &mut Input) -> Result<(), String> {
+        let (h, recorded) = self.handle(input);
+        // SAFETY: a live instance; the handle is looked up, never followed.
+        let s = unsafe { f::fmi2SetFMUstate(self.i.c, h) };
+        let expect = Expect::Is(if recorded.is_some() { OK } else { ERROR });
+        if self.call(Function::SetFmuState, expect, s)?.is_some() {
+            self.known = recorded.expect("a live handle");
+        }
+        Ok(())
+    }
+
+    /// `fmi2FreeFMUstate` of a live, freed or unknown handle, or through a NULL pointer.
+    fn free_fmu_state(&mut self, input: &mut Input) -> Result<(), String> {
+        let (mut h, recorded) = self.handle(input);
+        let picked = h as usize;
+        let null_arg = input.below(8) == 0;
+        let ok = !null_arg && (recorded.is_some() || h.is_null());
+        let p: *mut Handle = if null_arg { null_mut() } else { &mut h };
+        // SAFETY: a pointer to a handle, or NULL.
+        let s = unsafe { f::fmi2FreeFMUstate(self.i.c, p) };
+        if self.call(Function::FreeFmuState, Expect::Is(if ok { OK } else { ERROR }), s)?.is_some() {
+            if !null_arg && !h.is_null() {
+                return Err(format!("fmi2FreeFMUstate left the handle {h:?}, not NULL"));
+            }
+            if recorded.is_some() {
+                self.handles.insert(picked, None);
+            }
+        }
+        Ok(())
+    }
+
+    /// `fmi2GetDirectionalDerivative` (not provided) or `fmi2GetRealOutputDerivatives` of none.
+    fn derivatives(&mut self, input: &mut Input) -> Result<(), String> {
+        if input.bool() {
+            // SAFETY: no array is read: directional derivatives are not provided.
+            let s = unsafe { f::fmi2GetDirectionalDerivative(self.i.c, null(), 0, null(), 0, null(), null_mut()) };
+            self.call(Function::GetDirectionalDerivative, Expect::Is(ERROR), s)?;
+        } else {
+            // SAFETY: no array is read: none of its zero elements.
+            let s = unsafe { f::fmi2GetRealOutputDerivatives(self.i.c, null(), 0, null(), null_mut()) };
+            self.call(Function::GetRealOutputDerivatives, Expect::Is(OK), s)?;
         }
         Ok(())
     }

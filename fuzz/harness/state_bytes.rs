@@ -6,7 +6,7 @@
 use super::fmu::*;
 use super::input::Input;
 use super::oracle::{check, Expect, Function, State, Tally};
-use std::ffi::c_char;
+use std::ffi::{c_char, c_void};
 use std::ptr::null_mut;
 use std::sync::OnceLock;
 
@@ -121,93 +121,120 @@ fn bytes_of(input: &mut Input) -> (Vec<u8>, bool, String) {
     }
 }
 
+/// A fresh instance, the oracle's tally of its calls and the state the oracle follows.
+struct Case {
+    i: Instance,
+    tally: Tally,
+    state: State,
+}
+
+impl Case {
+    /// `s`, the status of `function`, checked against `expect` and the instance's log.
+    fn checked(&mut self, function: Function, expect: Expect, s: Status) -> Result<Status, String> {
+        self.state = check(&mut self.tally, function, expect, self.state, s, &self.i.take_messages(), Some(true))?;
+        Ok(s)
+    }
+
+    /// Through initialization, unchecked (a valid sequence).
+    fn initialize(&mut self) {
+        // SAFETY: a live instance.
+        unsafe {
+            assert_eq!(f::fmi2SetupExperiment(self.i.c, 0, 0.0, 0.0, 0, 0.0), OK);
+            assert_eq!(f::fmi2EnterInitializationMode(self.i.c), OK);
+            assert_eq!(f::fmi2ExitInitializationMode(self.i.c), OK);
+        }
+        self.i.take_messages();
+        self.state = State::StepComplete;
+    }
+
+    /// `fmi2DeSerializeFMUstate` of `bytes`: its status and the handle it gave.
+    fn deserialize(&mut self, bytes: &[u8], envelope_valid: bool) -> Result<(Status, *mut c_void), String> {
+        let mut handle = null_mut();
+        // SAFETY: `bytes.len()` bytes and an output argument.
+        let s =
+            unsafe { f::fmi2DeSerializeFMUstate(self.i.c, bytes.as_ptr().cast::<c_char>(), bytes.len(), &mut handle) };
+        let expect = Expect::Is(if envelope_valid { OK } else { ERROR });
+        if bytes.len() > CHECKSUM
+            && fnv1a_128(&bytes[..bytes.len() - CHECKSUM]).to_le_bytes() == bytes[bytes.len() - CHECKSUM..]
+        {
+            // Resealed bytes that happen to form a valid envelope may be accepted.
+            self.checked(Function::DeSerializeFmuState, if envelope_valid { expect } else { Expect::OkOrError }, s)?;
+        } else {
+            self.checked(Function::DeSerializeFmuState, expect, s)?;
+        }
+        Ok((s, handle))
+    }
+
+    /// The state of `handle` serialized again: its bytes.
+    fn serialized(&mut self, handle: *mut c_void) -> Result<Vec<u8>, String> {
+        let mut size = 0;
+        // SAFETY: an output argument and a buffer of `size` bytes.
+        unsafe {
+            let s = f::fmi2SerializedFMUstateSize(self.i.c, handle, &mut size);
+            self.checked(Function::SerializedFmuStateSize, Expect::Is(OK), s)?;
+            let mut copy = vec![0u8; size];
+            let s = f::fmi2SerializeFMUstate(self.i.c, handle, copy.as_mut_ptr().cast(), size);
+            self.checked(Function::SerializeFmuState, Expect::Is(OK), s)?;
+            Ok(copy)
+        }
+    }
+
+    /// After a restore: the outputs read and a step taken, four times; each output finite.
+    fn read_and_step(&mut self, unchanged: bool, forged: &str) -> Result<(), String> {
+        let outputs: Vec<u32> = variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
+        let mut values = vec![0.0; outputs.len()];
+        let mut now = 0.0;
+        // SAFETY: an output argument.
+        let s = unsafe { f::fmi2GetRealStatus(self.i.c, 2, &mut now) };
+        self.checked(Function::GetRealStatus, Expect::Is(OK), s)?;
+        let expect = if unchanged { Expect::Is(OK) } else { Expect::OkOrError };
+        for n in 0..4 {
+            // SAFETY: arrays of outputs.len() elements.
+            let s = unsafe { f::fmi2GetReal(self.i.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()) };
+            if self.checked(Function::GetReal, expect, s)? == OK {
+                if let Some((vr, x)) = outputs.iter().zip(&values).find(|(_, x)| !x.is_finite()) {
+                    return Err(format!("after {n} steps from a restored state, output {vr} = {x}; forged: {forged}"));
+                }
+            }
+            if self.state != State::StepComplete {
+                break;
+            }
+            // SAFETY: a live instance.
+            let s = unsafe { f::fmi2DoStep(self.i.c, now, 1e-3, 0) };
+            if self.checked(Function::DoStep, expect, s)? == OK {
+                now += 1e-3;
+            }
+        }
+        Ok(())
+    }
+}
+
 /// One case: deserialize into a fresh instance (initialized or not), restore, read, step.
 pub fn run(bytes: &[u8]) -> Result<Tally, String> {
     let mut input = Input::new(bytes);
     let initialized = input.bool();
     let (bytes, envelope_valid, forged) = bytes_of(&mut input);
     let i = Instance::new("deserialize", guid(), false).ok_or("fmi2Instantiate returned NULL")?;
-    let mut tally = Tally::default();
-    let mut state = State::Instantiated;
-    let mut checked = |function: Function, expect: Expect, s: Status, state: &mut State| -> Result<Status, String> {
-        *state = check(&mut tally, function, expect, *state, s, &i.take_messages(), Some(true))?;
-        Ok(s)
-    };
+    let mut case = Case { i, tally: Tally::default(), state: State::Instantiated };
     if initialized {
-        // SAFETY: a live instance.
-        unsafe {
-            assert_eq!(f::fmi2SetupExperiment(i.c, 0, 0.0, 0.0, 0, 0.0), OK);
-            assert_eq!(f::fmi2EnterInitializationMode(i.c), OK);
-            assert_eq!(f::fmi2ExitInitializationMode(i.c), OK);
-        }
-        i.take_messages();
-        state = State::StepComplete;
+        case.initialize();
     }
-    let mut handle = null_mut();
-    // SAFETY: `bytes.len()` bytes and an output argument.
-    let s = unsafe { f::fmi2DeSerializeFMUstate(i.c, bytes.as_ptr().cast::<c_char>(), bytes.len(), &mut handle) };
-    let expect = Expect::Is(if envelope_valid { OK } else { ERROR });
-    if bytes.len() > CHECKSUM
-        && fnv1a_128(&bytes[..bytes.len() - CHECKSUM]).to_le_bytes() == bytes[bytes.len() - CHECKSUM..]
-    {
-        // Resealed bytes that happen to form a valid envelope may be accepted.
-        checked(Function::DeSerializeFmuState, if envelope_valid { expect } else { Expect::OkOrError }, s, &mut state)?;
-    } else {
-        checked(Function::DeSerializeFmuState, expect, s, &mut state)?;
-    }
+    let (s, handle) = case.deserialize(&bytes, envelope_valid)?;
     if s != OK {
-        return Ok(tally);
+        return Ok(case.tally);
     }
-    let mut size = 0;
-    // SAFETY: an output argument and a buffer of `size` bytes.
-    let copy = unsafe {
-        checked(
-            Function::SerializedFmuStateSize,
-            Expect::Is(OK),
-            f::fmi2SerializedFMUstateSize(i.c, handle, &mut size),
-            &mut state,
-        )?;
-        let mut copy = vec![0u8; size];
-        let s = f::fmi2SerializeFMUstate(i.c, handle, copy.as_mut_ptr().cast(), size);
-        checked(Function::SerializeFmuState, Expect::Is(OK), s, &mut state)?;
-        copy
-    };
-    if copy != bytes {
+    if case.serialized(handle)? != bytes {
         return Err("a deserialized state does not serialize back to its bytes".into());
     }
     // SAFETY: a handle of this instance.
-    let s = unsafe { f::fmi2SetFMUstate(i.c, handle) };
+    let s = unsafe { f::fmi2SetFMUstate(case.i.c, handle) };
     let unchanged = bytes == real_state().bytes;
-    checked(Function::SetFmuState, if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)?;
+    case.checked(Function::SetFmuState, if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s)?;
     if s != OK {
-        return Ok(tally);
+        return Ok(case.tally);
     }
     // The envelope of a real state says stepComplete; what follows must read and step cleanly.
-    state = State::StepComplete;
-    let outputs: Vec<u32> = variables().iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr).collect();
-    let mut values = vec![0.0; outputs.len()];
-    let mut now = 0.0;
-    // SAFETY: arrays of outputs.len() elements and an output argument.
-    unsafe {
-        checked(Function::GetRealStatus, Expect::Is(OK), f::fmi2GetRealStatus(i.c, 2, &mut now), &mut state)?;
-    }
-    for n in 0..4 {
-        // SAFETY: as above.
-        let s = unsafe { f::fmi2GetReal(i.c, outputs.as_ptr(), outputs.len(), values.as_mut_ptr()) };
-        let expect = if unchanged { Expect::Is(OK) } else { Expect::OkOrError };
-        if checked(Function::GetReal, expect, s, &mut state)? == OK {
-            if let Some((vr, x)) = outputs.iter().zip(&values).find(|(_, x)| !x.is_finite()) {
-                return Err(format!("after {n} steps from a restored state, output {vr} = {x}; forged: {forged}"));
-            }
-        }
-        if state != State::StepComplete {
-            break;
-        }
-        // SAFETY: a live instance.
-        let s = unsafe { f::fmi2DoStep(i.c, now, 1e-3, 0) };
-        if checked(Function::DoStep, if unchanged { Expect::Is(OK) } else { Expect::OkOrError }, s, &mut state)? == OK {
-            now += 1e-3;
-        }
-    }
-    Ok(tally)
+    case.state = State::StepComplete;
+    case.read_and_step(unchanged, &forged)?;
+    Ok(case.tally)
 }

@@ -32,14 +32,29 @@ macro_rules! export_fmi2 {
             /// # Safety
             /// The caller keeps the FMI 2.0 standard's rules for the arguments (see `fmi2_export::ffi`).
             #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn fmi2Instantiate(instance_name: Fmi2String, fmu_type: ::std::ffi::c_int,
-                guid: Fmi2String, resource_location: Fmi2String, functions: *const Fmi2CallbackFunctions,
-                visible: Fmi2Boolean, logging_on: Fmi2Boolean) -> Fmi2Component {
+            pub unsafe extern "C" fn fmi2Instantiate(
+                instance_name: Fmi2String,
+                fmu_type: ::std::ffi::c_int,
+                guid: Fmi2String,
+                resource_location: Fmi2String,
+                functions: *const Fmi2CallbackFunctions,
+                visible: Fmi2Boolean,
+                logging_on: Fmi2Boolean,
+            ) -> Fmi2Component {
                 $crate::ffi::unwinding_stops(::std::ptr::null_mut(), || {
                     // SAFETY: the importer passes the arguments the FMI 2.0 standard prescribes;
                     // each pointer is checked before use.
-                    unsafe { $crate::ffi::instantiate::<ExportedSlave>(instance_name, fmu_type, guid,
-                        resource_location, functions, visible, logging_on) }
+                    unsafe {
+                        $crate::ffi::instantiate::<ExportedSlave>(
+                            instance_name,
+                            fmu_type,
+                            guid,
+                            resource_location,
+                            functions,
+                            visible,
+                            logging_on,
+                        )
+                    }
                 })
             }
 
@@ -51,60 +66,20 @@ macro_rules! export_fmi2 {
                 $crate::ffi::unwinding_stops((), || unsafe { $crate::ffi::free_instance::<ExportedSlave>(c) })
             }
 
-            $crate::export_fmi2! { @guarded
-                fmi2SetDebugLogging => SetDebugLogging: set_debug_logging(logging_on: Fmi2Boolean, n: usize,
-                    categories: *const Fmi2String);
-                fmi2SetupExperiment => SetupExperiment: setup_experiment(tolerance_defined: Fmi2Boolean,
-                    tolerance: Fmi2Real, start_time: Fmi2Real, stop_time_defined: Fmi2Boolean, stop_time: Fmi2Real);
-                fmi2EnterInitializationMode => EnterInitializationMode: Instance::enter_initialization_mode();
-                fmi2ExitInitializationMode => ExitInitializationMode: Instance::exit_initialization_mode();
-                fmi2Terminate => Terminate: Instance::terminate();
-                fmi2Reset => Reset: Instance::reset();
-                fmi2GetReal => GetReal: get_real(vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Real);
-                fmi2GetInteger => GetInteger: get_integer(vr: *const Fmi2ValueReference, n: usize,
-                    value: *mut Fmi2Integer);
-                fmi2GetBoolean => GetBoolean: get_boolean(vr: *const Fmi2ValueReference, n: usize,
-                    value: *mut Fmi2Boolean);
-                fmi2GetString => GetString: get_string(vr: *const Fmi2ValueReference, n: usize,
-                    value: *mut Fmi2String);
-                fmi2SetReal => SetReal: set_real(vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Real);
-                fmi2SetInteger => SetInteger: set_integer(vr: *const Fmi2ValueReference, n: usize,
-                    value: *const Fmi2Integer);
-                fmi2SetBoolean => SetBoolean: set_boolean(vr: *const Fmi2ValueReference, n: usize,
-                    value: *const Fmi2Boolean);
-                fmi2SetString => SetString: set_string(vr: *const Fmi2ValueReference, n: usize,
-                    value: *const Fmi2String);
-                fmi2GetFMUstate => GetFmuState: get_fmu_state(state: *mut Fmi2FmuState);
-                fmi2SetFMUstate => SetFmuState: Instance::set_fmu_state(state: Fmi2FmuState);
-                fmi2FreeFMUstate => FreeFmuState: free_fmu_state(state: *mut Fmi2FmuState);
-                fmi2SerializedFMUstateSize => SerializedFmuStateSize: serialized_fmu_state_size(state: Fmi2FmuState,
-                    size: *mut usize);
-                fmi2SerializeFMUstate => SerializeFmuState: serialize_fmu_state(state: Fmi2FmuState,
-                    serialized: *mut Fmi2Byte, size: usize);
-                fmi2DeSerializeFMUstate => DeSerializeFmuState: de_serialize_fmu_state(serialized: *const Fmi2Byte,
-                    size: usize, state: *mut Fmi2FmuState);
-                fmi2GetDirectionalDerivative => GetDirectionalDerivative: get_directional_derivative(
-                    unknowns: *const Fmi2ValueReference, n_unknowns: usize, knowns: *const Fmi2ValueReference,
-                    n_knowns: usize, delta_knowns: *const Fmi2Real, delta_unknowns: *mut Fmi2Real);
-                fmi2SetRealInputDerivatives => SetRealInputDerivatives: set_real_input_derivatives(
-                    vr: *const Fmi2ValueReference, n: usize, order: *const Fmi2Integer, value: *const Fmi2Real);
-                fmi2GetRealOutputDerivatives => GetRealOutputDerivatives: get_real_output_derivatives(
-                    vr: *const Fmi2ValueReference, n: usize, order: *const Fmi2Integer, value: *mut Fmi2Real);
-                fmi2DoStep => DoStep: do_step(current_communication_point: Fmi2Real,
-                    communication_step_size: Fmi2Real, no_set_fmu_state_prior_to_current_point: Fmi2Boolean);
-                fmi2CancelStep => CancelStep: Instance::cancel_step();
-                fmi2GetStatus => GetStatus: get_status(kind: ::std::ffi::c_int, value: *mut Fmi2Status);
-                fmi2GetRealStatus => GetRealStatus: get_real_status(kind: ::std::ffi::c_int, value: *mut Fmi2Real);
-                fmi2GetIntegerStatus => GetIntegerStatus: get_integer_status(kind: ::std::ffi::c_int,
-                    value: *mut Fmi2Integer);
-                fmi2GetBooleanStatus => GetBooleanStatus: get_boolean_status(kind: ::std::ffi::c_int,
-                    value: *mut Fmi2Boolean);
-                fmi2GetStringStatus => GetStringStatus: get_string_status(kind: ::std::ffi::c_int,
-                    value: *mut Fmi2String);
-            }
+            $crate::fmi2_instance_life!();
+            $crate::fmi2_variable_access!();
+            $crate::fmi2_fmu_state!();
+            $crate::fmi2_stepping!();
         }
     };
-    (@guarded $($name:ident => $function:ident: $($body:ident)::+($($arg:ident: $t:ty),* $(,)?);)*) => {$(
+}
+
+/// The guarded `fmi2*` functions of an instance, one per `name => Function: body(args);` entry:
+/// each runs its body through `ffi::guarded`. Used by `export_fmi2!`'s groups below.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_guarded {
+    ($($name:ident => $function:ident: $($body:ident)::+($($arg:ident: $t:ty),* $(,)?);)*) => {$(
         /// # Safety
         /// The caller keeps the FMI 2.0 standard's rules for the arguments (see `fmi2_export::ffi`).
         #[unsafe(no_mangle)]
@@ -119,4 +94,97 @@ macro_rules! export_fmi2 {
             }
         }
     )*};
+}
+
+/// The guarded `fmi2*` functions of the instance's life: logging, experiment, modes, terminate, reset.
+/// Expanded by `export_fmi2!` inside its module `fmi2`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_instance_life {
+    () => {
+        $crate::fmi2_guarded! {
+            fmi2SetDebugLogging => SetDebugLogging: set_debug_logging(logging_on: Fmi2Boolean, n: usize,
+                categories: *const Fmi2String);
+            fmi2SetupExperiment => SetupExperiment: setup_experiment(tolerance_defined: Fmi2Boolean,
+                tolerance: Fmi2Real, start_time: Fmi2Real, stop_time_defined: Fmi2Boolean, stop_time: Fmi2Real);
+            fmi2EnterInitializationMode => EnterInitializationMode: Instance::enter_initialization_mode();
+            fmi2ExitInitializationMode => ExitInitializationMode: Instance::exit_initialization_mode();
+            fmi2Terminate => Terminate: Instance::terminate();
+            fmi2Reset => Reset: Instance::reset();
+        }
+    };
+}
+
+/// The guarded `fmi2*` functions of the variables' values: get and set of each type.
+/// Expanded by `export_fmi2!` inside its module `fmi2`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_variable_access {
+    () => {
+        $crate::fmi2_guarded! {
+            fmi2GetReal => GetReal: get_real(vr: *const Fmi2ValueReference, n: usize, value: *mut Fmi2Real);
+            fmi2GetInteger => GetInteger: get_integer(vr: *const Fmi2ValueReference, n: usize,
+                value: *mut Fmi2Integer);
+            fmi2GetBoolean => GetBoolean: get_boolean(vr: *const Fmi2ValueReference, n: usize,
+                value: *mut Fmi2Boolean);
+            fmi2GetString => GetString: get_string(vr: *const Fmi2ValueReference, n: usize,
+                value: *mut Fmi2String);
+            fmi2SetReal => SetReal: set_real(vr: *const Fmi2ValueReference, n: usize, value: *const Fmi2Real);
+            fmi2SetInteger => SetInteger: set_integer(vr: *const Fmi2ValueReference, n: usize,
+                value: *const Fmi2Integer);
+            fmi2SetBoolean => SetBoolean: set_boolean(vr: *const Fmi2ValueReference, n: usize,
+                value: *const Fmi2Boolean);
+            fmi2SetString => SetString: set_string(vr: *const Fmi2ValueReference, n: usize,
+                value: *const Fmi2String);
+        }
+    };
+}
+
+/// The guarded `fmi2*` functions of the FMU state: get, set, free and its serialized form.
+/// Expanded by `export_fmi2!` inside its module `fmi2`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_fmu_state {
+    () => {
+        $crate::fmi2_guarded! {
+            fmi2GetFMUstate => GetFmuState: get_fmu_state(state: *mut Fmi2FmuState);
+            fmi2SetFMUstate => SetFmuState: Instance::set_fmu_state(state: Fmi2FmuState);
+            fmi2FreeFMUstate => FreeFmuState: free_fmu_state(state: *mut Fmi2FmuState);
+            fmi2SerializedFMUstateSize => SerializedFmuStateSize: serialized_fmu_state_size(state: Fmi2FmuState,
+                size: *mut usize);
+            fmi2SerializeFMUstate => SerializeFmuState: serialize_fmu_state(state: Fmi2FmuState,
+                serialized: *mut Fmi2Byte, size: usize);
+            fmi2DeSerializeFMUstate => DeSerializeFmuState: de_serialize_fmu_state(serialized: *const Fmi2Byte,
+                size: usize, state: *mut Fmi2FmuState);
+        }
+    };
+}
+
+/// The guarded `fmi2*` functions of the step: derivatives, do step, cancel, and the status queries.
+/// Expanded by `export_fmi2!` inside its module `fmi2`.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! fmi2_stepping {
+    () => {
+        $crate::fmi2_guarded! {
+            fmi2GetDirectionalDerivative => GetDirectionalDerivative: get_directional_derivative(
+                unknowns: *const Fmi2ValueReference, n_unknowns: usize, knowns: *const Fmi2ValueReference,
+                n_knowns: usize, delta_knowns: *const Fmi2Real, delta_unknowns: *mut Fmi2Real);
+            fmi2SetRealInputDerivatives => SetRealInputDerivatives: set_real_input_derivatives(
+                vr: *const Fmi2ValueReference, n: usize, order: *const Fmi2Integer, value: *const Fmi2Real);
+            fmi2GetRealOutputDerivatives => GetRealOutputDerivatives: get_real_output_derivatives(
+                vr: *const Fmi2ValueReference, n: usize, order: *const Fmi2Integer, value: *mut Fmi2Real);
+            fmi2DoStep => DoStep: do_step(current_communication_point: Fmi2Real,
+                communication_step_size: Fmi2Real, no_set_fmu_state_prior_to_current_point: Fmi2Boolean);
+            fmi2CancelStep => CancelStep: Instance::cancel_step();
+            fmi2GetStatus => GetStatus: get_status(kind: ::std::ffi::c_int, value: *mut Fmi2Status);
+            fmi2GetRealStatus => GetRealStatus: get_real_status(kind: ::std::ffi::c_int, value: *mut Fmi2Real);
+            fmi2GetIntegerStatus => GetIntegerStatus: get_integer_status(kind: ::std::ffi::c_int,
+                value: *mut Fmi2Integer);
+            fmi2GetBooleanStatus => GetBooleanStatus: get_boolean_status(kind: ::std::ffi::c_int,
+                value: *mut Fmi2Boolean);
+            fmi2GetStringStatus => GetStringStatus: get_string_status(kind: ::std::ffi::c_int,
+                value: *mut Fmi2String);
+        }
+    };
 }

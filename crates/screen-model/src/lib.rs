@@ -13,8 +13,6 @@
 //! - the machine's list of laws and their modes: [`modes`]; the consistency rounds: [`switching`]
 //! - the rest state: [`rest`]; energy: [`energy`]
 #![forbid(unsafe_code)]
-// One function, one step of the physics: at most 60 lines (clippy.toml).
-#![deny(clippy::too_many_lines)]
 // The kernels index states, stages and columns the way the equations do.
 #![allow(clippy::needless_range_loop)]
 

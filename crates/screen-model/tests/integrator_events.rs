@@ -300,6 +300,12 @@ fn friction_oscillator_sticks_at_its_closed_form_turning_points() {
         assert_eq!(swings.y, sticks[sticks.len() - 1].y, "tolerance {tolerance}: the stuck block moved");
         errors.push((worst_t, worst_x));
     }
+    assert_errors_converge(&errors);
+}
+
+/// The (time, position) errors of runs at tolerances a factor 100 apart fall, from each run to
+/// the next, by at least half of `100^(4/5)`.
+fn assert_errors_converge(errors: &[(f64, f64)]) {
     for pair in errors.windows(2) {
         let (coarse, fine) = (pair[0], pair[1]);
         println!(

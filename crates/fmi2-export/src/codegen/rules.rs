@@ -187,32 +187,38 @@ fn variable(md: &ModelDescription, sv: &ScalarVariable) -> Result<CheckedVariabl
         (false, Some(_)) => return Err(format!("variable {name} must not have a start value (initial is calculated)")),
         _ => {}
     }
+    let (kind, start, min, max) = typed_value(md, &name, element, attrs, start_text)?;
+    check_start(&name, &start, min, max)?;
+    let unit = attrs.get("unit").map(|u| format!(" [{u}]")).unwrap_or_default();
+    let description = format!("{}{unit}", attr("description").unwrap_or(&name));
+    let settable = settable(causality, variability, initial);
+    let initial_unknown = causality == Causality::CalculatedParameter
+        || (causality == Causality::Output && matches!(initial, Some("approx" | "calculated")));
+    Ok(CheckedVariable { name, description, vr, kind, causality, settable, start, min, max, initial_unknown })
+}
+
+/// The kind of a variable's type element, its start value (if any) and its range.
+fn typed_value(
+    md: &ModelDescription,
+    name: &str,
+    element: &str,
+    attrs: &Attributes,
+    start_text: Option<&String>,
+) -> Result<(Kind, StartValue, f64, f64), String> {
     let bad_start = |s: &String| format!("variable {name}: start=\"{s}\" is not a {element}");
-    let (kind, start, min, max) = match element.as_str() {
+    Ok(match element {
         "Real" => {
             let start = start_text.map(|s| s.trim().parse::<f64>().map_err(|_| bad_start(s))).transpose()?;
             let (min, max) =
-                (number(&name, "min", attrs, f64::NEG_INFINITY)?, number(&name, "max", attrs, f64::INFINITY)?);
+                (number(name, "min", attrs, f64::NEG_INFINITY)?, number(name, "max", attrs, f64::INFINITY)?);
             (Kind::Real, start.map_or(StartValue::None, StartValue::Real), min, max)
         }
         "Integer" | "Enumeration" => {
             let (mut min, mut max) = (f64::from(i32::MIN), f64::from(i32::MAX));
             if element == "Enumeration" {
-                let declared = attrs
-                    .get("declaredType")
-                    .ok_or_else(|| format!("variable {name}: an Enumeration needs a declaredType"))?;
-                let items = md
-                    .enumerations
-                    .get(declared)
-                    .ok_or_else(|| format!("variable {name}: no Enumeration type {declared}"))?;
-                let values: Result<Vec<i32>, _> = items.iter().map(|v| v.parse::<i32>()).collect();
-                let values = values
-                    .map_err(|_| format!("Enumeration type {declared} has an item value that is not an integer"))?;
-                min =
-                    f64::from(*values.iter().min().ok_or_else(|| format!("Enumeration type {declared} has no items"))?);
-                max = f64::from(*values.iter().max().expect("not empty"));
+                (min, max) = enumeration_range(md, name, attrs)?;
             }
-            let (min, max) = (number(&name, "min", attrs, min)?, number(&name, "max", attrs, max)?);
+            let (min, max) = (number(name, "min", attrs, min)?, number(name, "max", attrs, max)?);
             let start = start_text.map(|s| s.trim().parse::<i32>().map_err(|_| bad_start(s))).transpose()?;
             (Kind::Integer, start.map_or(StartValue::None, StartValue::Integer), min, max)
         }
@@ -229,24 +235,36 @@ fn variable(md: &ModelDescription, sv: &ScalarVariable) -> Result<CheckedVariabl
             let start = start_text.cloned().map_or(StartValue::None, StartValue::String);
             (Kind::String, start, f64::NEG_INFINITY, f64::INFINITY)
         }
-    };
+    })
+}
+
+/// The range of an Enumeration variable: its declared type's smallest and largest item values.
+fn enumeration_range(md: &ModelDescription, name: &str, attrs: &Attributes) -> Result<(f64, f64), String> {
+    let declared =
+        attrs.get("declaredType").ok_or_else(|| format!("variable {name}: an Enumeration needs a declaredType"))?;
+    let items =
+        md.enumerations.get(declared).ok_or_else(|| format!("variable {name}: no Enumeration type {declared}"))?;
+    let values: Result<Vec<i32>, _> = items.iter().map(|v| v.parse::<i32>()).collect();
+    let values = values.map_err(|_| format!("Enumeration type {declared} has an item value that is not an integer"))?;
+    let min = f64::from(*values.iter().min().ok_or_else(|| format!("Enumeration type {declared} has no items"))?);
+    let max = f64::from(*values.iter().max().expect("not empty"));
+    Ok((min, max))
+}
+
+/// A range that is one (min not above max) and holds the start value.
+fn check_start(name: &str, start: &StartValue, min: f64, max: f64) -> Result<(), String> {
     if min > max {
         return Err(format!("variable {name}: min {min} exceeds max {max}"));
     }
     let start_number = match start {
-        StartValue::Real(x) => Some(x),
-        StartValue::Integer(i) => Some(f64::from(i)),
+        StartValue::Real(x) => Some(*x),
+        StartValue::Integer(i) => Some(f64::from(*i)),
         _ => None,
     };
     if let Some(x) = start_number.filter(|x| !(min..=max).contains(x)) {
         return Err(format!("variable {name}: start {x} lies outside [{min}, {max}]"));
     }
-    let unit = attrs.get("unit").map(|u| format!(" [{u}]")).unwrap_or_default();
-    let description = format!("{}{unit}", attr("description").unwrap_or(&name));
-    let settable = settable(causality, variability, initial);
-    let initial_unknown = causality == Causality::CalculatedParameter
-        || (causality == Causality::Output && matches!(initial, Some("approx" | "calculated")));
-    Ok(CheckedVariable { name, description, vr, kind, causality, settable, start, min, max, initial_unknown })
+    Ok(())
 }
 
 /// The values `dependenciesKind` may take (section 2.2.8).

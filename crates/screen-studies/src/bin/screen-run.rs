@@ -163,99 +163,128 @@ fn run(command: Command) -> Result<(), Box<dyn std::error::Error>> {
     let drive = |omega: f64| kloss.moment(omega);
     let clock = Instant::now();
     match command {
-        Command::Steady { machine, integrator } => {
-            let p = machine.params();
-            let s = steady(p, integrator.settings(), &drive, 12.0)?;
-            println!("m_n = {} kg, feed = {}", p.m_n, p.feed_ratio);
-            println!(
-                "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
-                s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
-            );
-            println!(
-                "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} probes, {:.0} events, \
-                 {:.0} steps, {:.0} rejected",
-                s.rhs_per_second,
-                s.locating_per_second,
-                s.probes_per_second,
-                s.events_per_second,
-                s.steps_per_second,
-                s.rejected_per_second
-            );
-            println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
-        }
-        Command::Events { machine, integrator } => {
-            let p = machine.params();
-            let e = event_gaps(p, integrator.settings(), &drive, 12.0)?;
-            println!(
-                "m_n = {} kg, feed = {}: {} events in the last {} s of 12",
-                p.m_n, p.feed_ratio, e.events, e.window
-            );
-            let within: Vec<String> = GAP_BOUNDS.iter().zip(e.within).map(|(b, n)| format!("{b:.0e} s: {n}")).collect();
-            println!("followed by the next within {}", within.join(", "));
-            let by_law: Vec<String> = e.by_law.iter().map(|(law, n)| format!("{law} {n}")).collect();
-            println!("switching modes of: {}", by_law.join(", "));
-            println!("right-hand side the same after as before: {} events", e.continuous);
-        }
-        Command::Paper { integrator } => {
-            println!("| m_n | feed | A_x model | A_x paper | A_y model | A_y paper | omega | k_p | v model | v paper | rhs/s |");
-            println!("|---|---|---|---|---|---|---|---|---|---|---|");
-            for case in paper::cases() {
-                let s = steady(case.params(), integrator.settings(), &drive, 12.0)?;
-                let paper_v = case.v.map_or("–".to_string(), |v| format!("{v:.3}"));
-                println!(
-                    "| {} | {} | {:.5} | {} | {:.5} | {} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",
-                    case.m_n,
-                    case.feed,
-                    s.a_x,
-                    case.a_x,
-                    s.a_y,
-                    case.a_y,
-                    s.omega,
-                    s.k_p,
-                    s.v_transport,
-                    s.rhs_per_second
-                );
-            }
-            println!("wall {:.1} s", clock.elapsed().as_secs_f64());
-        }
+        Command::Steady { machine, integrator } => steady_run(machine.params(), integrator.settings(), &drive, clock)?,
+        Command::Events { machine, integrator } => events_run(machine.params(), integrator.settings(), &drive)?,
+        Command::Paper { integrator } => paper_run(integrator.settings(), &drive, clock)?,
         Command::Transient { machine, t_off, drive: which, integrator } => {
-            let (p, settings) = (machine.params(), integrator.settings());
-            let t = if which == Drive::Dq {
-                let program = Program::direct_on_line(0.0, t_off);
-                let motor = InductionMotor::new(Machine::default(), Mains::default(), program)?;
-                let mut run = CoupledRun::new(p, settings, motor)?;
-                transient_of(&mut run, t_off, t_off + 120.0)?
-            } else {
-                transient(p, settings, &drive, t_off, t_off + 120.0)?
-            };
-            println!("m_n = {} kg, feed = {}, supply off at {} s", p.m_n, p.feed_ratio, t_off);
-            println!(
-                "start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
-                t.start_up[0], t.start_up[1], t.start_up[2]
-            );
-            println!(
-                "coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
-                t.coasting[0], t.coasting[1], t.coasting[2]
-            );
-            println!("coasting time: {:.2} s", t.coasting_time);
-            println!("wall {:.2} s", clock.elapsed().as_secs_f64());
+            transient_run(machine.params(), integrator.settings(), &drive, which, t_off, clock)?
         }
         Command::HalfTurn { machine, resistance, integrator } => {
-            let mut p = machine.params();
-            if resistance {
-                p.m_r = increased_resistance(&p);
-            }
-            let m = minimal_half_turn_moment(p, integrator.settings(), -1.0, 0.01)?;
-            let tangency = 0.7246 * p.m_n * p.g * p.e;
-            println!("m_n = {} kg, feed = {}, M_r = {} N·m", p.m_n, p.feed_ratio, p.m_r);
-            println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
-            println!("wall {:.2} s", clock.elapsed().as_secs_f64());
+            half_turn_run(machine.params(), resistance, integrator.settings(), clock)?
         }
         Command::Scaling { machine, header } => scaling(machine.params(), &drive, header)?,
         Command::WorkPrecision { unbalance, window } => {
             work_precision(paper::machine(unbalance.unbalance), &drive, window)?
         }
     }
+    Ok(())
+}
+
+/// The steady amplitudes, speed, throw and transport of one machine, with the work per
+/// simulated second.
+fn steady_run(
+    p: Params,
+    settings: Settings,
+    drive: &dyn Fn(f64) -> f64,
+    clock: Instant,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let s = steady(p, settings, drive, 12.0)?;
+    println!("m_n = {} kg, feed = {}", p.m_n, p.feed_ratio);
+    println!(
+        "A_x = {:.6} m  A_y = {:.6} m  omega = {:.3} rad/s  k_p = {:.3}  v_transport = {:.4} m/s",
+        s.a_x, s.a_y, s.omega, s.k_p, s.v_transport
+    );
+    println!(
+        "per simulated second: {:.0} right-hand sides ({:.0} locating events), {:.0} probes, {:.0} events, \
+         {:.0} steps, {:.0} rejected",
+        s.rhs_per_second,
+        s.locating_per_second,
+        s.probes_per_second,
+        s.events_per_second,
+        s.steps_per_second,
+        s.rejected_per_second
+    );
+    println!("wall {:.2} s for 12 s simulated", clock.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// The events of the last seconds of a steady run: the gaps to the next, the laws that switch.
+fn events_run(p: Params, settings: Settings, drive: &dyn Fn(f64) -> f64) -> Result<(), Box<dyn std::error::Error>> {
+    let e = event_gaps(p, settings, drive, 12.0)?;
+    println!("m_n = {} kg, feed = {}: {} events in the last {} s of 12", p.m_n, p.feed_ratio, e.events, e.window);
+    let within: Vec<String> = GAP_BOUNDS.iter().zip(e.within).map(|(b, n)| format!("{b:.0e} s: {n}")).collect();
+    println!("followed by the next within {}", within.join(", "));
+    let by_law: Vec<String> = e.by_law.iter().map(|(law, n)| format!("{law} {n}")).collect();
+    println!("switching modes of: {}", by_law.join(", "));
+    println!("right-hand side the same after as before: {} events", e.continuous);
+    Ok(())
+}
+
+/// The paper's steady cases as a table, model against paper.
+fn paper_run(settings: Settings, drive: &dyn Fn(f64) -> f64, clock: Instant) -> Result<(), Box<dyn std::error::Error>> {
+    println!(
+        "| m_n | feed | A_x model | A_x paper | A_y model | A_y paper | omega | k_p | v model | v paper | rhs/s |"
+    );
+    println!("|---|---|---|---|---|---|---|---|---|---|---|");
+    for case in paper::cases() {
+        let s = steady(case.params(), settings, drive, 12.0)?;
+        let paper_v = case.v.map_or("–".to_string(), |v| format!("{v:.3}"));
+        println!(
+            "| {} | {} | {:.5} | {} | {:.5} | {} | {:.2} | {:.2} | {:.3} | {paper_v} | {:.0} |",
+            case.m_n, case.feed, s.a_x, case.a_x, s.a_y, case.a_y, s.omega, s.k_p, s.v_transport, s.rhs_per_second
+        );
+    }
+    println!("wall {:.1} s", clock.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// Start-up, switch-off at `t_off` and coasting with the Kloss law or the dq motor in the loop:
+/// the maxima and the coasting time.
+fn transient_run(
+    p: Params,
+    settings: Settings,
+    drive: &dyn Fn(f64) -> f64,
+    which: Drive,
+    t_off: f64,
+    clock: Instant,
+) -> Result<(), Box<dyn std::error::Error>> {
+    let t = if which == Drive::Dq {
+        let program = Program::direct_on_line(0.0, t_off);
+        let motor = InductionMotor::new(Machine::default(), Mains::default(), program)?;
+        let mut run = CoupledRun::new(p, settings, motor)?;
+        transient_of(&mut run, t_off, t_off + 120.0)?
+    } else {
+        transient(p, settings, drive, t_off, t_off + 120.0)?
+    };
+    println!("m_n = {} kg, feed = {}, supply off at {} s", p.m_n, p.feed_ratio, t_off);
+    println!(
+        "start-up maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+        t.start_up[0], t.start_up[1], t.start_up[2]
+    );
+    println!(
+        "coasting maxima: x = {:.5} m  y = {:.5} m  alpha = {:.5} rad",
+        t.coasting[0], t.coasting[1], t.coasting[2]
+    );
+    println!("coasting time: {:.2} s", t.coasting_time);
+    println!("wall {:.2} s", clock.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// The minimal constant moment of the first half-turn, against the rigid-base tangency.
+fn half_turn_run(
+    mut p: Params,
+    resistance: bool,
+    settings: Settings,
+    clock: Instant,
+) -> Result<(), Box<dyn std::error::Error>> {
+    if resistance {
+        p.m_r = increased_resistance(&p);
+    }
+    let m = minimal_half_turn_moment(p, settings, -1.0, 0.01)?;
+    let tangency = 0.7246 * p.m_n * p.g * p.e;
+    println!("m_n = {} kg, feed = {}, M_r = {} N·m", p.m_n, p.feed_ratio, p.m_r);
+    println!("minimal moment: {m:.2} N·m (rigid-base tangency 0.7246·m_n·g·e = {tangency:.2} N·m)");
+    println!("wall {:.2} s", clock.elapsed().as_secs_f64());
     Ok(())
 }
 
