@@ -1,7 +1,5 @@
 //! Little-endian encoding of FMU states: pointer-free, the same on every platform.
 
-use std::fmt;
-
 /// Appends values to a byte buffer.
 pub struct Writer<'a>(pub &'a mut Vec<u8>);
 
@@ -29,21 +27,12 @@ impl Writer<'_> {
 }
 
 /// Bytes that end before the value being read, or hold an impossible value.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum ReadError {
+    #[error("truncated: {needed} bytes needed at offset {offset} of {length}")]
     Truncated { offset: usize, needed: usize, length: usize },
+    #[error("invalid {what} at offset {offset}")]
     Invalid { offset: usize, what: &'static str },
-}
-
-impl fmt::Display for ReadError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ReadError::Truncated { offset, needed, length } => {
-                write!(f, "truncated: {needed} bytes needed at offset {offset} of {length}")
-            }
-            ReadError::Invalid { offset, what } => write!(f, "invalid {what} at offset {offset}"),
-        }
-    }
 }
 
 /// Reads values from a byte string in the order a [`Writer`] wrote them.

@@ -2,7 +2,6 @@
 //! never drifts, and a tolerant comparison with the importer's communication points.
 
 use crate::bytes::{ReadError, Reader, Writer};
-use std::fmt;
 
 /// Communication points closer than this (relative to the time, at least 1 s) are the same:
 /// importers compute their grid differently and disagree in the last bits.
@@ -17,22 +16,15 @@ pub fn communication_tolerance(t: f64) -> f64 {
 
 /// A tunable time set at or before the model's current time (within the communication
 /// tolerance): what it would have changed has happened already.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "{name} = {value} s is not after the current time {now} s: a time of the run can be moved only \
+     while it lies ahead (restore an FMU state from before it first); {name} is unchanged"
+)]
 pub struct NotAhead {
     pub name: &'static str,
     pub value: f64,
     pub now: f64,
-}
-
-impl fmt::Display for NotAhead {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let NotAhead { name, value, now } = self;
-        write!(
-            f,
-            "{name} = {value} s is not after the current time {now} s: a time of the run can be moved only \
-             while it lies ahead (restore an FMU state from before it first); {name} is unchanged"
-        )
-    }
 }
 
 /// `value` of the tunable time `name` if it lies after `now` by more than the communication

@@ -6,97 +6,66 @@ use crate::fmu_state::EnvelopeError;
 use crate::logger::UnknownCategory;
 use crate::state::State;
 use crate::variables::Kind;
-use std::fmt;
 
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum CallError<E> {
-    IllegalCall {
-        state: State,
-    },
-    NullPointer {
-        argument: &'static str,
-    },
-    Misaligned {
-        argument: &'static str,
-    },
-    InvalidString {
-        argument: &'static str,
-    },
-    UnknownValueReference {
-        vr: u32,
-    },
-    WrongKind {
-        name: &'static str,
-        kind: Kind,
-        requested: Kind,
-    },
-    NotSettable {
-        name: &'static str,
-        state: State,
-    },
-    NotFinite {
-        name: &'static str,
-        value: f64,
-    },
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        min: f64,
-        max: f64,
-    },
-    NotAnInput {
-        name: &'static str,
-    },
-    DerivativeOrder {
-        name: &'static str,
-        order: i32,
-    },
-    NotAnOutput {
-        name: &'static str,
-    },
-    OutputDerivativeOrder {
-        name: &'static str,
-        order: i32,
-        max: u32,
-    },
-    StepSize {
-        h: f64,
-    },
-    StepSizeChanged {
-        h: f64,
-        previous: f64,
-    },
-    CommunicationPoint {
-        given: f64,
-        current: f64,
-    },
-    PastStopTime {
-        end: f64,
-        stop: f64,
-    },
-    Experiment {
-        start: f64,
-        stop: f64,
-    },
+    #[error("illegal call sequence: not allowed in state {state}")]
+    IllegalCall { state: State },
+    #[error("{argument} is NULL")]
+    NullPointer { argument: &'static str },
+    #[error("{argument} is not aligned for its type")]
+    Misaligned { argument: &'static str },
+    #[error("{argument} is not UTF-8")]
+    InvalidString { argument: &'static str },
+    #[error("unknown value reference {vr}")]
+    UnknownValueReference { vr: u32 },
+    #[error("variable {name} is a {kind}, not a {requested}")]
+    WrongKind { name: &'static str, kind: Kind, requested: Kind },
+    #[error("variable {name} cannot be set in state {state}")]
+    NotSettable { name: &'static str, state: State },
+    #[error("variable {name} = {value} is not finite")]
+    NotFinite { name: &'static str, value: f64 },
+    #[error("variable {name} = {value} is outside its range [{min}, {max}]")]
+    OutOfRange { name: &'static str, value: f64, min: f64, max: f64 },
+    #[error("variable {name} is not a Real input")]
+    NotAnInput { name: &'static str },
+    #[error("derivative order {order} of {name}: orders start at 1")]
+    DerivativeOrder { name: &'static str, order: i32 },
+    #[error("variable {name} is not a Real output")]
+    NotAnOutput { name: &'static str },
+    #[error("derivative order {order} of {name}: the modelDescription declares maxOutputDerivativeOrder=\"{max}\"")]
+    OutputDerivativeOrder { name: &'static str, order: i32, max: u32 },
+    #[error("communication step size {h} is not a positive finite number")]
+    StepSize { h: f64 },
+    #[error("communication step size {h} differs from {previous} and the FMU declares canHandleVariableCommunicationStepSize=\"false\"")]
+    StepSizeChanged { h: f64, previous: f64 },
+    #[error("communication point {given} is not the current time {current}")]
+    CommunicationPoint { given: f64, current: f64 },
+    #[error("step to {end} goes past the stop time {stop}")]
+    PastStopTime { end: f64, stop: f64 },
+    #[error("start time {start}, stop time {stop}: not an experiment")]
+    Experiment { start: f64, stop: f64 },
+    #[error("unknown log category \"{}\"", category_name(.0))]
     UnknownCategory(UnknownCategory),
-    NotDeclared {
-        capability: &'static str,
-    },
+    #[error("not provided: the modelDescription declares {capability}")]
+    NotDeclared { capability: &'static str },
+    #[error("the FMU state was not created by this instance or was freed")]
     UnknownFmuState,
-    BufferSize {
-        given: usize,
-        needed: usize,
-    },
+    #[error("buffer of {given} bytes given, the serialized FMU state has {needed}")]
+    BufferSize { given: usize, needed: usize },
+    #[error("serialized FMU state rejected: {0}")]
     FmuStateBytes(ReadError),
     /// A state of another GUID, of the model the bytes name, and this model's identifier.
-    WrongModel {
-        found: String,
-        ours: String,
-    },
-    FmuStateVersion {
-        found: u32,
-    },
+    #[error("{}", wrong_model(found, ours))]
+    WrongModel { found: String, ours: String },
+    #[error(
+        "serialized FMU state has format version {found}; this build reads format version {}",
+        crate::fmu_state::FORMAT_VERSION
+    )]
+    FmuStateVersion { found: u32 },
+    #[error("{0}")]
     Model(E),
+    #[error("{0}")]
     Refused(E),
 }
 
@@ -124,60 +93,15 @@ impl<E> From<EnvelopeError> for CallError<E> {
     }
 }
 
-impl<E: fmt::Display> fmt::Display for CallError<E> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            CallError::IllegalCall { state } => write!(f, "illegal call sequence: not allowed in state {state}"),
-            CallError::NullPointer { argument } => write!(f, "{argument} is NULL"),
-            CallError::Misaligned { argument } => write!(f, "{argument} is not aligned for its type"),
-            CallError::InvalidString { argument } => write!(f, "{argument} is not UTF-8"),
-            CallError::UnknownValueReference { vr } => write!(f, "unknown value reference {vr}"),
-            CallError::WrongKind { name, kind, requested } => {
-                write!(f, "variable {name} is a {kind}, not a {requested}")
-            }
-            CallError::NotSettable { name, state } => write!(f, "variable {name} cannot be set in state {state}"),
-            CallError::NotFinite { name, value } => write!(f, "variable {name} = {value} is not finite"),
-            CallError::OutOfRange { name, value, min, max } => {
-                write!(f, "variable {name} = {value} is outside its range [{min}, {max}]")
-            }
-            CallError::NotAnInput { name } => write!(f, "variable {name} is not a Real input"),
-            CallError::DerivativeOrder { name, order } => {
-                write!(f, "derivative order {order} of {name}: orders start at 1")
-            }
-            CallError::NotAnOutput { name } => write!(f, "variable {name} is not a Real output"),
-            CallError::OutputDerivativeOrder { name, order, max } => write!(
-                f,
-                "derivative order {order} of {name}: the modelDescription declares maxOutputDerivativeOrder=\"{max}\""
-            ),
-            CallError::StepSize { h } => write!(f, "communication step size {h} is not a positive finite number"),
-            CallError::StepSizeChanged { h, previous } => write!(
-                f,
-                "communication step size {h} differs from {previous} and the FMU declares canHandleVariableCommunicationStepSize=\"false\""
-            ),
-            CallError::CommunicationPoint { given, current } => {
-                write!(f, "communication point {given} is not the current time {current}")
-            }
-            CallError::PastStopTime { end, stop } => write!(f, "step to {end} goes past the stop time {stop}"),
-            CallError::Experiment { start, stop } => write!(f, "start time {start}, stop time {stop}: not an experiment"),
-            CallError::UnknownCategory(UnknownCategory(name)) => write!(f, "unknown log category \"{name}\""),
-            CallError::NotDeclared { capability } => write!(f, "not provided: the modelDescription declares {capability}"),
-            CallError::UnknownFmuState => f.write_str("the FMU state was not created by this instance or was freed"),
-            CallError::BufferSize { given, needed } => {
-                write!(f, "buffer of {given} bytes given, the serialized FMU state has {needed}")
-            }
-            CallError::FmuStateBytes(e) => write!(f, "serialized FMU state rejected: {e}"),
-            CallError::WrongModel { found, ours } if found == ours => {
-                write!(f, "serialized FMU state belongs to another version of {ours} (another GUID)")
-            }
-            CallError::WrongModel { found, ours } => {
-                write!(f, "serialized FMU state belongs to {found}, not to this {ours} (another model or feed layout)")
-            }
-            CallError::FmuStateVersion { found } => write!(
-                f,
-                "serialized FMU state has format version {found}; this build reads format version {}",
-                crate::fmu_state::FORMAT_VERSION
-            ),
-            CallError::Model(e) | CallError::Refused(e) => e.fmt(f),
-        }
+fn category_name(category: &UnknownCategory) -> &str {
+    &category.0
+}
+
+/// The message of a state of another model, or of another version of this one (same name).
+fn wrong_model(found: &str, ours: &str) -> String {
+    if found == ours {
+        format!("serialized FMU state belongs to another version of {ours} (another GUID)")
+    } else {
+        format!("serialized FMU state belongs to {found}, not to this {ours} (another model or feed layout)")
     }
 }

@@ -47,46 +47,21 @@ pub enum Changed {
 }
 
 /// Why the table refused a request.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum HomeError<V> {
     /// A variable asked for through a function of another type.
-    NoSuchValue {
-        var: V,
-        kind: &'static str,
-    },
+    #[error("variable {var:?} has no {kind} value")]
+    NoSuchValue { var: V, kind: &'static str },
     /// An Integer value outside what the variable means.
-    Code {
-        var: V,
-        value: i32,
-    },
+    #[error("{var:?} = {value} names no value of the variable")]
+    Code { var: V, value: i32 },
     /// An FMU state whose input value or rate is not finite or outside the input's range.
-    InputOutOfRange {
-        var: V,
-        value: f64,
-        rate: f64,
-    },
+    #[error("the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")]
+    InputOutOfRange { var: V, value: f64, rate: f64 },
+    #[error(transparent)]
     Unsupported(Unsupported),
-    FmuState(ReadError),
-}
-
-impl<V: fmt::Debug> fmt::Display for HomeError<V> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            HomeError::NoSuchValue { var, kind } => write!(f, "variable {var:?} has no {kind} value"),
-            HomeError::Code { var, value } => write!(f, "{var:?} = {value} names no value of the variable"),
-            HomeError::InputOutOfRange { var, value, rate } => {
-                write!(f, "the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")
-            }
-            HomeError::Unsupported(e) => e.fmt(f),
-            HomeError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
-        }
-    }
-}
-
-impl<V> From<ReadError> for HomeError<V> {
-    fn from(e: ReadError) -> Self {
-        HomeError::FmuState(e)
-    }
+    #[error("the model's part of the FMU state is invalid: {0}")]
+    FmuState(#[from] ReadError),
 }
 
 /// A model's stored values with their home table; the provided methods serve every FMU.

@@ -5,14 +5,9 @@ use std::ffi::CStr;
 use std::fmt;
 
 /// A request the model does not serve: a default of [`Slave`] that a model may override.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("{0} not supported by this model")]
 pub struct Unsupported(pub &'static str);
-
-impl fmt::Display for Unsupported {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{} not supported by this model", self.0)
-    }
-}
 
 /// A model behind the FMI 2.0 Co-Simulation interface: a slave, in the standard's word.
 ///

@@ -3,63 +3,23 @@
 use crate::variables::Var;
 use drives::ParamError;
 use fmi2_export::{HomeError, NotAhead, ReadError, Unsupported};
-use std::fmt;
 
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum MotorError {
     /// A parameter that describes no drive (checked when initialization ends).
-    Param(ParamError),
-    FmuState(ReadError),
-    Unsupported(Unsupported),
+    #[error("the drive cannot be built: {0}")]
+    Param(#[from] ParamError),
+    #[error("the model's part of the FMU state is invalid: {0}")]
+    FmuState(#[from] ReadError),
+    #[error(transparent)]
+    Unsupported(#[from] Unsupported),
     /// A request the home table refuses (a wrong type, a code, a forged input).
-    Home(HomeError<Var>),
+    #[error(transparent)]
+    Home(#[from] HomeError<Var>),
     /// A step before initialization built the drive.
+    #[error("the model was not initialized")]
     NotInitialized,
     /// A tunable time moved to where the run has been already.
-    NotAhead(NotAhead),
-}
-
-impl fmt::Display for MotorError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            MotorError::Param(e) => write!(f, "the drive cannot be built: {e}"),
-            MotorError::FmuState(e) => write!(f, "the model's part of the FMU state is invalid: {e}"),
-            MotorError::Unsupported(e) => e.fmt(f),
-            MotorError::Home(e) => e.fmt(f),
-            MotorError::NotInitialized => f.write_str("the model was not initialized"),
-            MotorError::NotAhead(e) => e.fmt(f),
-        }
-    }
-}
-
-impl std::error::Error for MotorError {}
-
-impl From<ParamError> for MotorError {
-    fn from(e: ParamError) -> Self {
-        MotorError::Param(e)
-    }
-}
-
-impl From<ReadError> for MotorError {
-    fn from(e: ReadError) -> Self {
-        MotorError::FmuState(e)
-    }
-}
-
-impl From<Unsupported> for MotorError {
-    fn from(e: Unsupported) -> Self {
-        MotorError::Unsupported(e)
-    }
-}
-
-impl From<NotAhead> for MotorError {
-    fn from(e: NotAhead) -> Self {
-        MotorError::NotAhead(e)
-    }
-}
-
-impl From<HomeError<Var>> for MotorError {
-    fn from(e: HomeError<Var>) -> Self {
-        MotorError::Home(e)
-    }
+    #[error(transparent)]
+    NotAhead(#[from] NotAhead),
 }

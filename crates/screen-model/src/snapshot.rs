@@ -9,8 +9,6 @@
 //! ([`StepMemory`]), work counters (6 u64),
 //! running measures (`Measures::VALUES` f64).
 
-use std::fmt;
-
 use crate::integrate::{step_memory, Stats, StepMemory};
 use crate::measure::running::Measures;
 use crate::model::Model;
@@ -24,23 +22,13 @@ use crate::state::{Inputs, N};
 pub const SNAPSHOT_LEN: usize = 8 + N * 8 + Modes::BYTES + 8 + step_memory::BYTES + 6 * 8 + Measures::VALUES * 8;
 
 /// Why bytes are not a snapshot of this model.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum SnapshotError {
+    #[error("serialized state has {found} bytes, expected {expected}")]
     Length { expected: usize, found: usize },
+    #[error("serialized state is invalid: {0}")]
     Invalid(String),
 }
-
-impl fmt::Display for SnapshotError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            SnapshotError::Length { expected, found } => {
-                write!(f, "serialized state has {found} bytes, expected {expected}")
-            }
-            SnapshotError::Invalid(why) => write!(f, "serialized state is invalid: {why}"),
-        }
-    }
-}
-impl std::error::Error for SnapshotError {}
 
 struct Reader<'a> {
     bytes: &'a [u8],

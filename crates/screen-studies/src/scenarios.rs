@@ -10,30 +10,12 @@ use crate::coupled::CoupledRun;
 /// A drive's moment at the vibrator speed `omega` while its supply is on, N·m.
 pub type Drive<'a> = &'a dyn Fn(f64) -> f64;
 
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {
-    Model(ModelError),
-    Step(StepError),
-}
-
-impl std::fmt::Display for ScenarioError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            ScenarioError::Model(e) => e.fmt(f),
-            ScenarioError::Step(e) => e.fmt(f),
-        }
-    }
-}
-impl std::error::Error for ScenarioError {}
-impl From<ModelError> for ScenarioError {
-    fn from(e: ModelError) -> Self {
-        ScenarioError::Model(e)
-    }
-}
-impl From<StepError> for ScenarioError {
-    fn from(e: StepError) -> Self {
-        ScenarioError::Step(e)
-    }
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    #[error(transparent)]
+    Step(#[from] StepError),
 }
 
 /// Steady operation: amplitudes, speed, throw and transport.
