@@ -20,14 +20,9 @@ pub struct Values {
     pub preset: i32,
 }
 
-/// What the outputs are computed from.
-#[derive(Clone, Copy)]
-pub enum Source {
-    /// An output of the simulator's current state.
-    Output(fn(&Outputs) -> f64),
-    /// A running measure (step-independent, sampled inside the simulator).
-    Measure(fn(&Measured) -> f64),
-}
+/// What the outputs are computed from: an output of the simulator's current state, or a running
+/// measure (step-independent, sampled inside the simulator).
+pub type Source = fmi2_export::Source<Outputs, Measured>;
 
 /// The `integrator` enumeration of the modelDescription.
 pub fn method_code(method: Method) -> i32 {
@@ -90,7 +85,7 @@ impl Table for Values {
             Var::t_since => setting(var),
             Var::A_x | Var::A_y | Var::A_x_rev | Var::A_y_rev | Var::omega_mean | Var::v_transport_mean | Var::x_max |
             Var::y_max | Var::alpha_max | Var::x_max_since | Var::y_max_since | Var::alpha_max_since
-                => Home::Computed(Source::Measure(measure(var))),
+                => Home::Computed(Source::Record(measure(var))),
         }
     }
 }

@@ -5,15 +5,17 @@
 use crate::error::ScreenError;
 use crate::homes::{Source, Values};
 use crate::presets;
-use crate::variables::{Var, DESCRIPTION};
-use fmi2_export::{Changed, Description, Got, HomeError, Reader, Slave, Table, Writer};
+use crate::variables::Var;
+use fmi2_export::{Adapter, Changed, Fmu, HomeError, Reader, Table, Writer};
 use screen_model::measure::running::Measured;
 use screen_model::{ModelError, Outputs, Simulator, SNAPSHOT_LEN};
 
-pub struct Screen {
-    values: Values,
-    /// `None` until built, and again after a parameter changes.
-    simulator: Option<Simulator>,
+/// The SuspendedScreen FMU's instance: the values, the simulator built from them, and what the
+/// adapter keeps beside it.
+pub type Screen = Fmu<ScreenAdapter>;
+
+#[derive(Default)]
+pub struct ScreenAdapter {
     /// The outputs of the simulator's current state, computed when first read.
     outputs: Option<Outputs>,
     /// The running measures at the simulator's current time, read when first asked for.
@@ -22,110 +24,76 @@ pub struct Screen {
     event: Option<String>,
 }
 
-impl Screen {
-    fn simulator(&mut self) -> Result<&mut Simulator, ScreenError> {
-        let simulator = match self.simulator.take() {
-            Some(s) => s,
-            None => Simulator::new(self.values.params, self.values.settings)?,
-        };
-        Ok(self.simulator.insert(simulator))
+fn outputs(screen: &mut Screen) -> Result<Outputs, ScreenError> {
+    if let Some(outputs) = screen.own.outputs {
+        return Ok(outputs);
     }
-
-    fn outputs(&mut self) -> Result<Outputs, ScreenError> {
-        if let Some(outputs) = self.outputs {
-            return Ok(outputs);
-        }
-        let inputs = self.values.inputs;
-        let simulator = self.simulator()?;
-        // Outputs with the inputs as set now, not as they were at the last step's end.
-        simulator.set_inputs(&inputs);
-        let outputs = simulator.outputs();
-        Ok(*self.outputs.insert(outputs))
-    }
-
-    fn measured(&mut self) -> Result<Measured, ScreenError> {
-        if let Some(measured) = self.measured {
-            return Ok(measured);
-        }
-        let measured = self.simulator()?.measures();
-        Ok(*self.measured.insert(measured))
-    }
-
-    /// A parameter or setting changed: the simulator must be built anew.
-    fn invalidate(&mut self) {
-        self.simulator = None;
-        self.outputs = None;
-        self.measured = None;
-    }
+    let inputs = screen.values.inputs;
+    let simulator = screen.built()?;
+    // Outputs with the inputs as set now, not as they were at the last step's end.
+    simulator.set_inputs(&inputs);
+    let outputs = simulator.outputs();
+    Ok(*screen.own.outputs.insert(outputs))
 }
 
-impl Slave for Screen {
-    type Var = Var;
-    type Error = ScreenError;
-    const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
+fn measured(screen: &mut Screen) -> Result<Measured, ScreenError> {
+    if let Some(measured) = screen.own.measured {
+        return Ok(measured);
+    }
+    let measured = screen.built()?.measures();
+    Ok(*screen.own.measured.insert(measured))
+}
 
-    fn new() -> Self {
-        Screen { values: Values::default(), simulator: None, outputs: None, measured: None, event: None }
+impl Adapter for ScreenAdapter {
+    type Values = Values;
+    type Run = Simulator;
+    /// The snapshot's bytes, if the state has a simulator.
+    type Saved<'a> = Option<&'a [u8]>;
+    type Error = ScreenError;
+
+    fn build(values: &Values) -> Result<Simulator, ScreenError> {
+        Ok(Simulator::new(values.params, values.settings)?)
     }
 
-    fn get_real(&mut self, var: Var) -> Result<f64, ScreenError> {
-        match self.values.get_real(var)? {
-            Got::Stored(x) => Ok(x),
-            Got::Computed(Source::Output(field)) => self.outputs().map(|o| field(&o)),
-            Got::Computed(Source::Measure(field)) => self.measured().map(|m| field(&m)),
+    /// A parameter or setting changed: the simulator is built anew, its measures read anew; an
+    /// input: the outputs.
+    fn stale(screen: &mut Screen, changed: Changed) {
+        if changed == Changed::Parameter {
+            screen.own.measured = None;
+        }
+        screen.own.outputs = None;
+    }
+
+    fn compute(screen: &mut Screen, source: Source) -> Result<f64, ScreenError> {
+        match source {
+            Source::Output(field) => outputs(screen).map(|o| field(&o)),
+            Source::Record(field) => measured(screen).map(|m| field(&m)),
         }
     }
 
-    fn set_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
-        match self.values.set_real(var, x)? {
-            Changed::Parameter => self.invalidate(),
-            Changed::Input => self.outputs = None,
+    /// `preset` sets the parameters it covers, and says so.
+    fn integer_set(screen: &mut Screen, var: Var, i: i32) -> Result<(), ScreenError> {
+        if var == Var::preset {
+            screen.own.event = Some(presets::apply(i, &mut screen.values)?);
         }
         Ok(())
     }
 
     /// `t_since`, the one tunable parameter, moved in place in the running measures.
-    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), ScreenError> {
-        let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
+    fn tune(screen: &mut Screen, var: Var, x: f64) -> Result<(), ScreenError> {
+        let simulator = screen.running()?;
         match var {
             Var::t_since => simulator.set_t_since(fmi2_export::ahead("t_since", x, simulator.time())?)?,
             _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
         }
-        self.values.set_real(var, x)?;
-        self.measured = None;
+        screen.values.set_real(var, x)?;
+        screen.own.measured = None;
         Ok(())
-    }
-
-    fn get_integer(&mut self, var: Var) -> Result<i32, ScreenError> {
-        Ok(self.values.get_integer(var)?)
-    }
-
-    fn set_integer(&mut self, var: Var, i: i32) -> Result<(), ScreenError> {
-        self.values.set_integer(var, i)?;
-        if var == Var::preset {
-            self.event = Some(presets::apply(i, &mut self.values)?);
-        }
-        self.invalidate();
-        Ok(())
-    }
-
-    fn get_boolean(&mut self, var: Var) -> Result<bool, ScreenError> {
-        Ok(self.values.get_boolean(var)?)
-    }
-
-    fn set_boolean(&mut self, var: Var, b: bool) -> Result<(), ScreenError> {
-        self.values.set_boolean(var, b)?;
-        self.invalidate();
-        Ok(())
-    }
-
-    fn set_real_input_derivative(&mut self, var: Var, order: i32, x: f64) -> Result<(), ScreenError> {
-        Ok(self.values.set_rate(var, order, x)?)
     }
 
     /// The rates of the coordinates: the states' own derivatives at the current time.
-    fn get_real_output_derivative(&mut self, var: Var, _order: i32) -> Result<f64, ScreenError> {
-        let o = self.outputs()?;
+    fn output_derivative(screen: &mut Screen, var: Var, _order: i32) -> Result<f64, ScreenError> {
+        let o = outputs(screen)?;
         match var {
             Var::x => Ok(o.x_dot),
             Var::y => Ok(o.y_dot),
@@ -136,53 +104,51 @@ impl Slave for Screen {
         }
     }
 
-    fn take_event(&mut self) -> Option<String> {
-        self.event.take()
+    fn event(screen: &mut Screen) -> Option<String> {
+        screen.own.event.take()
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), ScreenError> {
-        self.values.params.validate_profile().map_err(|e| ScreenError::Model(ModelError::Param(e)))?;
-        self.simulator().map(|_| ())
+    fn initialize(screen: &mut Screen) -> Result<(), ScreenError> {
+        screen.values.params.validate_profile().map_err(|e| ScreenError::Model(ModelError::Param(e)))?;
+        screen.built().map(|_| ())
     }
 
-    fn do_step(&mut self, _t: f64, h: f64) -> Result<(), ScreenError> {
-        let simulator = self.simulator.as_mut().ok_or(ScreenError::NotInitialized)?;
-        simulator.step(h, &self.values.inputs)?;
+    fn step(screen: &mut Screen, _t: f64, h: f64) -> Result<(), ScreenError> {
+        let inputs = screen.values.inputs;
+        let simulator = screen.running()?;
+        simulator.step(h, &inputs)?;
         // The maxima bound the outputs at every communication point, not only on their grid.
         simulator.bound_maxima();
         // Interpolated inputs go on along their rates until set again (within their ranges).
-        self.values.advance_inputs(h);
-        self.outputs = None;
-        self.measured = None;
+        screen.values.advance_inputs(h);
+        screen.own.outputs = None;
+        screen.own.measured = None;
         Ok(())
     }
 
-    /// Every non-output variable (in value-reference order, the inputs with their rates): the
-    /// parameters, settings and inputs, written once; then the simulator's snapshot, what the
-    /// run changes, if there is one.
-    fn write_state(&self, out: &mut Vec<u8>) {
-        let mut w = Writer(out);
-        self.values.write(&mut w);
-        w.bool(self.simulator.is_some());
-        if let Some(simulator) = &self.simulator {
+    /// After the values, the parameters, settings and inputs written once: the simulator's
+    /// snapshot, what the run changes, if there is one.
+    fn write_run(screen: &Screen, out: &mut Vec<u8>) {
+        Writer(out).bool(screen.run.is_some());
+        if let Some(simulator) = &screen.run {
             // The FMU state's envelope checks these bytes: the snapshot is its payload alone.
             simulator.write_snapshot(out);
         }
     }
 
-    fn read_state(&mut self, bytes: &[u8]) -> Result<(), ScreenError> {
-        let mut r = Reader::new(bytes);
-        let v = Values::read(&mut r)?;
-        let snapshot = if r.bool()? { Some(r.take(SNAPSHOT_LEN)?) } else { None };
-        r.finish()?;
-        // The simulator is rebuilt from the state's values; changes only from here on, so that a
-        // failure leaves the model as it was.
+    fn read_run<'a>(_values: &Values, r: &mut Reader<'a>) -> Result<Option<&'a [u8]>, ScreenError> {
+        Ok(if r.bool()? { Some(r.take(SNAPSHOT_LEN)?) } else { None })
+    }
+
+    /// The simulator is rebuilt from the state's values; changes only from here on, so that a
+    /// failure leaves the model as it was.
+    fn restore(screen: &mut Screen, v: Values, snapshot: Option<&[u8]>) -> Result<(), ScreenError> {
         let simulator =
             snapshot.map(|bytes| Simulator::from_snapshot(v.params, v.settings, v.inputs, bytes)).transpose()?;
-        self.simulator = simulator;
-        self.values = v;
-        self.outputs = None;
-        self.measured = None;
+        screen.run = simulator;
+        screen.values = v;
+        screen.own.outputs = None;
+        screen.own.measured = None;
         Ok(())
     }
 }
@@ -190,21 +156,12 @@ impl Slave for Screen {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::variables::DESCRIPTION;
+    use fmi2_export::Slave;
     use screen_model::{Inputs, Params, Settings};
 
     fn started() -> Screen {
-        let mut screen = Screen::new();
-        for v in DESCRIPTION.variables {
-            match v.start {
-                fmi2_export::Start::Real(x) => screen.set_real(v.var, x),
-                fmi2_export::Start::Integer(i) => screen.set_integer(v.var, i),
-                fmi2_export::Start::Boolean(b) => screen.set_boolean(v.var, b),
-                fmi2_export::Start::None => Ok(()),
-                fmi2_export::Start::String(_) => panic!("no String variables"),
-            }
-            .unwrap();
-        }
-        screen
+        fmi2_export::started().unwrap()
     }
 
     /// Setting `preset` sets the parameters it covers, says so once, and reads back.
@@ -258,7 +215,7 @@ mod tests {
         other.write_state(&mut again);
         assert_eq!(after, again);
         other.read_state(&before).unwrap();
-        assert!(other.simulator.is_none());
+        assert!(other.run.is_none());
         assert_eq!(other.values.params.m_n, 20.0);
         assert_eq!(other.values.inputs.m_rate, 0.5);
     }

@@ -46,8 +46,9 @@ pub struct Instance<M: Slave> {
     fmu_states: FmuStates,
 }
 
-/// A model with every start value of its modelDescription applied.
-fn started<M: Slave>() -> Result<M, M::Error> {
+/// A model with every start value of its modelDescription applied, as `fmi2Instantiate` and
+/// `fmi2Reset` make it.
+pub fn started<M: Slave>() -> Result<M, M::Error> {
     let mut model = M::new();
     for v in M::DESCRIPTION.variables {
         match v.start {

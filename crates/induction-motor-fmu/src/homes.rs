@@ -16,14 +16,9 @@ pub struct Values {
     pub omega_rate: f64,
 }
 
-/// What the outputs are computed from.
-#[derive(Clone, Copy)]
-pub enum Source {
-    /// The drive's outputs at the current time and speed.
-    Output(fn(&Outputs) -> f64),
-    /// A peak since the start.
-    Peak(fn(&Peaks) -> f64),
-}
+/// What the outputs are computed from: the drive's outputs at the current time and speed, or a
+/// peak since the start.
+pub type Source = fmi2_export::Source<Outputs, Peaks>;
 
 fn set_model(v: &mut Values, code: i32) -> bool {
     DriveModel::of(code).map(|m| v.params.model = m).is_some()
@@ -51,12 +46,11 @@ impl Table for Values {
 
     fn home(var: Var) -> Home<Values, Source> {
         use Home::*;
-        use Source::*;
         match var {
             Var::omega => Input { value: |v| &mut v.omega, rate: |v| &mut v.omega_rate },
-            Var::M => Computed(Output(|o| o.m)),
-            Var::I_s => Computed(Output(|o| o.i_s)),
-            Var::P_el => Computed(Output(|o| o.p_el)),
+            Var::M => Computed(Source::Output(|o| o.m)),
+            Var::I_s => Computed(Source::Output(|o| o.i_s)),
+            Var::P_el => Computed(Source::Output(|o| o.p_el)),
             Var::drive_model => Integer { get: |v| v.params.model.code(), set: set_model },
             Var::sense => Integer { get: |v| v.params.sense.sign() as i32, set: set_sense },
             Var::t_on => Real(|v| &mut v.params.t_on),
@@ -89,8 +83,8 @@ impl Table for Values {
                 get: |v| v.params.double_cage.p as i32,
                 set: |v, n| set_pole_pairs(&mut v.params.double_cage.p, n),
             },
-            Var::M_peak => Computed(Peak(|p| p.m)),
-            Var::I_s_peak => Computed(Peak(|p| p.i_s)),
+            Var::M_peak => Computed(Source::Record(|p| p.m)),
+            Var::I_s_peak => Computed(Source::Record(|p| p.i_s)),
         }
     }
 }

@@ -4,139 +4,107 @@
 
 use crate::error::MotorError;
 use crate::homes::{Source, Values};
-use crate::variables::{Var, DESCRIPTION};
+use crate::variables::Var;
 use drives::{Drive, Outputs, Peaks, MAX_FLUXES};
-use fmi2_export::{communication_tolerance, Changed, Description, Got, HomeError, Reader, Slave, Table, Writer};
+use fmi2_export::{communication_tolerance, Adapter, Changed, Fmu, HomeError, NotInitialized, Reader, Table, Writer};
 
-pub struct Motor {
-    values: Values,
+/// The InductionMotor FMU's instance: the values, the drive built from them, and what the
+/// adapter keeps beside it.
+pub type Motor = Fmu<MotorAdapter>;
+
+#[derive(Default)]
+pub struct MotorAdapter {
     /// Time of the drive's state, s. The layer passes each step's start; before the first step
     /// the drive is at its initial state, evaluated at 0.
     t: f64,
-    /// `None` until built, and again after a parameter changes.
-    drive: Option<Drive>,
     peaks: Peaks,
 }
 
-impl Motor {
-    fn drive(&mut self) -> Result<&mut Drive, MotorError> {
-        let drive = match self.drive.take() {
-            Some(d) => d,
-            None => Drive::new(&self.values.params)?,
-        };
-        Ok(self.drive.insert(drive))
-    }
-
-    fn outputs(&mut self) -> Result<Outputs, MotorError> {
-        let (t, omega) = (self.t, self.values.omega);
-        Ok(self.drive()?.outputs(t, omega))
-    }
-
-    /// A parameter changed: the drive must be built anew and its peaks start again.
-    fn invalidate(&mut self) {
-        self.drive = None;
-        self.peaks = Peaks::default();
-    }
+/// The drive's outputs at the current time and speed.
+fn outputs(motor: &mut Motor) -> Result<Outputs, MotorError> {
+    let (t, omega) = (motor.own.t, motor.values.omega);
+    Ok(motor.built()?.outputs(t, omega))
 }
 
-impl Slave for Motor {
-    type Var = Var;
+impl Adapter for MotorAdapter {
+    type Values = Values;
+    type Run = Drive;
+    /// The time, the peaks and the drive with its fluxes, if built.
+    type Saved<'a> = (f64, Peaks, Option<Drive>);
     type Error = MotorError;
-    const DESCRIPTION: &'static Description<Var> = &DESCRIPTION;
 
-    fn new() -> Self {
-        Motor { values: Values::default(), t: 0.0, drive: None, peaks: Peaks::default() }
+    fn build(values: &Values) -> Result<Drive, MotorError> {
+        Ok(Drive::new(&values.params)?)
     }
 
-    fn get_real(&mut self, var: Var) -> Result<f64, MotorError> {
-        match self.values.get_real(var)? {
-            Got::Stored(x) => Ok(x),
-            Got::Computed(Source::Output(field)) => self.outputs().map(|o| field(&o)),
-            Got::Computed(Source::Peak(field)) => {
-                let now = self.outputs()?;
-                Ok(field(&self.peaks.with(&now)))
+    /// A parameter changed: the drive is built anew and its peaks start again.
+    fn stale(motor: &mut Motor, changed: Changed) {
+        if changed == Changed::Parameter {
+            motor.own.peaks = Peaks::default();
+        }
+    }
+
+    fn compute(motor: &mut Motor, source: Source) -> Result<f64, MotorError> {
+        match source {
+            Source::Output(field) => Ok(field(&outputs(motor)?)),
+            // The peaks include the value as read now.
+            Source::Record(field) => {
+                let now = outputs(motor)?;
+                Ok(field(&motor.own.peaks.with(&now)))
             }
         }
     }
 
-    fn set_real(&mut self, var: Var, x: f64) -> Result<(), MotorError> {
-        if self.values.set_real(var, x)? == Changed::Parameter {
-            self.invalidate();
-        }
-        Ok(())
-    }
-
     /// `t_off`, the one tunable parameter, moved in place in the drive's supply program.
-    fn tune_real(&mut self, var: Var, x: f64) -> Result<(), MotorError> {
-        let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
+    fn tune(motor: &mut Motor, var: Var, x: f64) -> Result<(), MotorError> {
+        let t = motor.own.t;
+        let drive = motor.running()?;
         match var {
-            Var::t_off => drive.program_mut().set_t_off(fmi2_export::ahead("t_off", x, self.t)?)?,
+            Var::t_off => drive.program_mut().set_t_off(fmi2_export::ahead("t_off", x, t)?)?,
             _ => return Err(HomeError::NoSuchValue { var, kind: "tunable Real" }.into()),
         }
-        self.values.set_real(var, x)?;
+        motor.values.set_real(var, x)?;
         Ok(())
-    }
-
-    fn get_integer(&mut self, var: Var) -> Result<i32, MotorError> {
-        Ok(self.values.get_integer(var)?)
-    }
-
-    fn set_integer(&mut self, var: Var, value: i32) -> Result<(), MotorError> {
-        self.values.set_integer(var, value)?;
-        self.invalidate();
-        Ok(())
-    }
-
-    /// First derivatives of the speed only: it changes linearly over a step.
-    fn set_real_input_derivative(&mut self, var: Var, order: i32, x: f64) -> Result<(), MotorError> {
-        Ok(self.values.set_rate(var, order, x)?)
     }
 
     /// `dM/dt` with the speed's rate as set by `fmi2SetRealInputDerivatives`.
-    fn get_real_output_derivative(&mut self, var: Var, _order: i32) -> Result<f64, MotorError> {
-        let (t, omega, omega_rate) = (self.t, self.values.omega, self.values.omega_rate);
+    fn output_derivative(motor: &mut Motor, var: Var, _order: i32) -> Result<f64, MotorError> {
+        let (t, omega, omega_rate) = (motor.own.t, motor.values.omega, motor.values.omega_rate);
         match var {
-            Var::M => Ok(self.drive()?.moment_rate(t, omega, omega_rate)),
+            Var::M => Ok(motor.built()?.moment_rate(t, omega, omega_rate)),
             _ => Err(HomeError::NoSuchValue { var, kind: "output derivative" }.into()),
         }
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), MotorError> {
-        self.drive().map(|_| ())
-    }
-
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), MotorError> {
-        let (start, end) = (self.values.omega, self.values.omega + self.values.omega_rate * h);
-        let drive = self.drive.as_mut().ok_or(MotorError::NotInitialized)?;
+    fn step(motor: &mut Motor, t: f64, h: f64) -> Result<(), MotorError> {
+        let (start, end) = (motor.values.omega, motor.values.omega + motor.values.omega_rate * h);
+        let drive = motor.run.as_mut().ok_or(NotInitialized)?;
         // A communication point that the layer takes for the current time, if it is that close
         // to a supply instant, is the instant: every master switches at the same point.
         let [from, to] = [t, t + h].map(|s| drive.program().snap(s, communication_tolerance(s)));
-        self.peaks.advance(drive, from, to - from, start, end);
-        self.t = to;
+        motor.own.peaks.advance(drive, from, to - from, start, end);
+        motor.own.t = to;
         Ok(())
     }
 
-    /// Every parameter and the input with its rate (in value-reference order), the time, the
-    /// peaks, then the flux linkages if the drive is built.
-    fn write_state(&self, out: &mut Vec<u8>) {
+    /// After the parameters and the input with its rate: the time, the peaks, then the flux
+    /// linkages if the drive is built.
+    fn write_run(motor: &Motor, out: &mut Vec<u8>) {
         let mut w = Writer(out);
-        self.values.write(&mut w);
-        for x in [self.t, self.peaks.m, self.peaks.i_s] {
+        for x in [motor.own.t, motor.own.peaks.m, motor.own.peaks.i_s] {
             w.f64(x);
         }
-        w.u64(self.peaks.next);
-        w.bool(self.drive.is_some());
-        if let Some(drive) = &self.drive {
+        w.u64(motor.own.peaks.next);
+        w.bool(motor.run.is_some());
+        if let Some(drive) = &motor.run {
             drive.state().iter().for_each(|&x| w.f64(x));
         }
     }
 
-    fn read_state(&mut self, bytes: &[u8]) -> Result<(), MotorError> {
-        let mut r = Reader::new(bytes);
-        let values = Values::read(&mut r)?;
+    /// The fallible part first: a failure leaves the model as it was.
+    fn read_run<'a>(values: &Values, r: &mut Reader<'a>) -> Result<(f64, Peaks, Option<Drive>), MotorError> {
         let t = r.f64()?;
         let peaks = Peaks { m: r.f64()?, i_s: r.f64()?, next: r.u64()? };
-        // The fallible part first: a failure leaves the model as it was.
         let drive = match r.bool()? {
             true => {
                 let mut drive = Drive::new(&values.params)?;
@@ -151,8 +119,11 @@ impl Slave for Motor {
             }
             false => None,
         };
-        r.finish()?;
-        *self = Motor { values, t, drive, peaks };
+        Ok((t, peaks, drive))
+    }
+
+    fn restore(motor: &mut Motor, values: Values, (t, peaks, drive): Self::Saved<'_>) -> Result<(), MotorError> {
+        *motor = Fmu { values, run: drive, own: MotorAdapter { t, peaks } };
         Ok(())
     }
 }
@@ -161,21 +132,11 @@ impl Slave for Motor {
 mod tests {
     use super::*;
     use drives::{DriveModel, DriveParams, Sense};
-    use fmi2_export::Start;
+    use fmi2_export::Slave;
 
     /// A model with the modelDescription's start values applied, as the layer does.
     fn started() -> Motor {
-        let mut motor = Motor::new();
-        for v in DESCRIPTION.variables {
-            match v.start {
-                Start::Real(x) => motor.set_real(v.var, x),
-                Start::Integer(i) => motor.set_integer(v.var, i),
-                Start::None => Ok(()),
-                Start::Boolean(_) | Start::String(_) => panic!("no Boolean or String variables"),
-            }
-            .unwrap();
-        }
-        motor
+        fmi2_export::started().unwrap()
     }
 
     #[test]
@@ -232,7 +193,7 @@ mod tests {
         assert_eq!(after, again);
         assert_eq!(other.get_real(Var::M).unwrap(), motor.get_real(Var::M).unwrap());
         other.read_state(&before).unwrap();
-        assert!(other.drive.is_none());
+        assert!(other.run.is_none());
         assert_eq!(other.values.params.sense, Sense::Positive);
     }
 
