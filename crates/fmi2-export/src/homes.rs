@@ -46,15 +46,25 @@ pub enum Changed {
     Input,
 }
 
+/// `: its values are 1, 2` for the codes a variable takes; nothing where none are listed.
+fn listed(valid: &[i32]) -> String {
+    let codes: Vec<String> = valid.iter().map(i32::to_string).collect();
+    if codes.is_empty() {
+        String::new()
+    } else {
+        format!(": its values are {}", codes.join(", "))
+    }
+}
+
 /// Why the table refused a request.
 #[derive(Debug, thiserror::Error)]
 pub enum HomeError<V> {
     /// A variable asked for through a function of another type.
     #[error("variable {var:?} has no {kind} value")]
     NoSuchValue { var: V, kind: &'static str },
-    /// An Integer value outside what the variable means.
-    #[error("{var:?} = {value} names no value of the variable")]
-    Code { var: V, value: i32 },
+    /// An Integer value outside what the variable means, with the values it takes.
+    #[error("{var:?} = {value} names no value of the variable{}", listed(.valid))]
+    Code { var: V, value: i32, valid: Vec<i32> },
     /// An FMU state whose input value or rate is not finite or outside the input's range.
     #[error("the FMU state sets input {var:?} to {value} (rate {rate}): not finite or out of range")]
     InputOutOfRange { var: V, value: f64, rate: f64 },
@@ -109,9 +119,22 @@ pub trait Table: Copy + Default {
     fn set_integer(&mut self, var: Self::Var, value: i32) -> Result<(), HomeError<Self::Var>> {
         match Self::home(var) {
             Home::Integer { set, .. } if set(self, value) => Ok(()),
-            Home::Integer { .. } => Err(HomeError::Code { var, value }),
+            Home::Integer { set, .. } => Err(HomeError::Code { var, value, valid: Self::codes(*self, var, set) }),
             _ => Err(HomeError::NoSuchValue { var, kind: "Integer" }),
         }
+    }
+
+    /// The values of an Integer's declared range that its setter takes (on a copy), for the
+    /// message of one it refuses; none listed for a range of more than 64 values.
+    fn codes(probe: Self, var: Self::Var, set: fn(&mut Self, i32) -> bool) -> Vec<i32> {
+        let name = format!("{var:?}");
+        let declared = Self::DESCRIPTION.variables.iter().find(|v| format!("{:?}", v.var) == name);
+        let Some(v) = declared.filter(|v| v.max - v.min <= 64.0) else { return Vec::new() };
+        let takes = |code: &i32| {
+            let mut copy = probe;
+            set(&mut copy, *code)
+        };
+        (v.min as i32..=v.max as i32).filter(takes).collect()
     }
 
     fn get_boolean(&self, var: Self::Var) -> Result<bool, HomeError<Self::Var>> {
@@ -274,7 +297,7 @@ mod tests {
         assert!(matches!(v.set_real(Var::Twice, 1.0), Err(HomeError::NoSuchValue { var: Var::Twice, .. })));
         assert!(matches!(v.set_real(Var::Y, 1.0), Err(HomeError::NoSuchValue { var: Var::Y, .. })));
         let refused = v.set_integer(Var::Mode, 3).unwrap_err();
-        assert_eq!(refused.to_string(), "Mode = 3 names no value of the variable");
+        assert_eq!(refused.to_string(), "Mode = 3 names no value of the variable: its values are 1, 2");
         assert!(matches!(v.set_rate(Var::U, 2, 1.0), Err(HomeError::Unsupported(_))));
     }
 
@@ -298,6 +321,9 @@ mod tests {
         forged[12..20].copy_from_slice(&1.5f64.to_le_bytes());
         assert!(matches!(Values::read(&mut Reader::new(&forged)), Err(HomeError::InputOutOfRange { var: Var::U, .. })));
         forged[8..12].copy_from_slice(&7u32.to_le_bytes());
-        assert!(matches!(Values::read(&mut Reader::new(&forged)), Err(HomeError::Code { var: Var::Mode, value: 7 })));
+        assert!(matches!(
+            Values::read(&mut Reader::new(&forged)),
+            Err(HomeError::Code { var: Var::Mode, value: 7, .. })
+        ));
     }
 }

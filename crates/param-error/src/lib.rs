@@ -4,21 +4,13 @@
 #![forbid(unsafe_code)]
 
 use std::borrow::Cow;
-use std::fmt;
 
 /// A parameter that cannot describe a model: its name (the paper's symbol), value and why.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("parameter {name} = {value} {reason}")]
 pub struct ParamError {
     pub name: &'static str,
     pub value: f64,
     /// Why, with the bound it breaks where that is a number of its own (`atan(mu)`, `t_on`).
     pub reason: Cow<'static, str>,
 }
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter {} = {} {}", self.name, self.value, self.reason)
-    }
-}
-
-impl std::error::Error for ParamError {}

@@ -1,8 +1,6 @@
 //! The simulator: the machine's state, its modes and an integrator, advanced step by step
 //! with the inputs a co-simulation master sends.
 
-use std::fmt;
-
 use crate::integrate::{Dopri5, Failure, Rk4, Stats, StepMemory};
 use crate::measure::running::{Measured, Measures, Running, SAMPLE};
 use crate::model::Model;
@@ -17,56 +15,29 @@ use crate::switching::modes_from_rates;
 use crate::system::{error_scale, Driven, Excitation, Given, ScreenSystem};
 
 /// A machine that cannot be simulated.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ModelError {
     /// A parameter or setting out of its range.
+    #[error(transparent)]
     Param(ParamError),
     /// Parameters within their ranges whose rest state is not finite (absurd magnitudes).
+    #[error("the parameters give no finite rest state (absurd magnitudes?)")]
     NoRestState,
 }
 
-impl fmt::Display for ModelError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ModelError::Param(e) => e.fmt(f),
-            ModelError::NoRestState => f.write_str("the parameters give no finite rest state (absurd magnitudes?)"),
-        }
-    }
-}
-impl std::error::Error for ModelError {}
-
 /// A step that could not be taken; the simulator is left as it was before it.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum StepError {
+    #[error("step size {h} s is not positive and finite")]
     BadStep { h: f64 },
+    #[error(
+        "inputs are not finite: M = {}, Q_x = {}, Q_y = {} (rates {}, {}, {})",
+        .inputs.m, .inputs.q_x, .inputs.q_y, .inputs.m_rate, .inputs.q_x_rate, .inputs.q_y_rate
+    )]
     BadInputs { inputs: Inputs },
+    #[error("step from t = {t} s: {failure}")]
     Integration { t: f64, failure: Failure },
 }
-
-impl fmt::Display for StepError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            StepError::BadStep { h } => write!(f, "step size {h} s is not positive and finite"),
-            StepError::BadInputs { inputs } => write!(
-                f,
-                "inputs are not finite: M = {}, Q_x = {}, Q_y = {} (rates {}, {}, {})",
-                inputs.m, inputs.q_x, inputs.q_y, inputs.m_rate, inputs.q_x_rate, inputs.q_y_rate
-            ),
-            StepError::Integration { t, failure } => match failure {
-                Failure::Inconsistent { t: at } => {
-                    write!(f, "step from t = {t} s: the contact and friction modes keep switching at t = {at} s")
-                }
-                Failure::StepTooSmall { t: at, h } => {
-                    write!(f, "step from t = {t} s: the integrator's step fell to {h} s at t = {at} s")
-                }
-                Failure::NotFinite { t: at } => {
-                    write!(f, "step from t = {t} s: the state became non-finite at t = {at} s")
-                }
-            },
-        }
-    }
-}
-impl std::error::Error for StepError {}
 
 #[derive(Clone, Debug)]
 enum Integrator {

@@ -45,13 +45,16 @@ pub trait Hybrid<const N: usize, const G: usize> {
 }
 
 /// Why an integration stopped.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum Failure {
     /// The modes kept switching at one instant.
+    #[error("the contact and friction modes keep switching at t = {t} s")]
     Inconsistent { t: f64 },
     /// The step size fell below what time can resolve.
+    #[error("the integrator's step fell to {h} s at t = {t} s")]
     StepTooSmall { t: f64, h: f64 },
     /// The state or its derivative is not finite.
+    #[error("the state became non-finite at t = {t} s")]
     NotFinite { t: f64 },
 }
 
