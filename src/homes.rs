@@ -119,10 +119,10 @@ fn output(var: Var) -> fn(&Outputs) -> f64 {
         Var::v_transport => |o| o.transport_velocity,
         Var::E_mech => |o| o.energy,
         Var::W_drive => |o| o.drive_work,
-        Var::D_bearing => |o| o.bearing_loss,
-        Var::D_rope => |o| o.rope_loss,
-        Var::D_impact => |o| o.impact_loss,
-        Var::D_friction => |o| o.friction_loss,
+        Var::D_bearing => |o| o.losses.bearing,
+        Var::D_rope => |o| o.losses.rope,
+        Var::D_impact => |o| o.losses.contact,
+        Var::D_friction => |o| o.losses.friction,
         _ => unreachable!("{var:?} is not an output of the simulator's current state"),
     }
 }

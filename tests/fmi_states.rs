@@ -97,7 +97,7 @@ fn bad_bytes_and_bad_handles_are_rejected() {
             // A state of 0.3.x (format version 2, the parameters written twice).
             (
                 resealed(bytes.clone(), |b| b[8..12].copy_from_slice(&2u32.to_le_bytes())),
-                "format version 2; this build reads format version 4",
+                "format version 2; this build reads format version 5",
             ),
             (resealed(bytes.clone(), |b| b[17] ^= 1), "belongs to another version of"),
         ];

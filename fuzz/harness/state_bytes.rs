@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 const CHECKSUM: usize = 16;
 const MAGIC: &[u8] = b"FMI2STAT";
-const FORMAT_VERSION: u32 = 4;
+const FORMAT_VERSION: u32 = 5;
 /// The modelIdentifier the envelope names after the GUID.
 const IDENTIFIER: &str = "SuspendedScreen";
 

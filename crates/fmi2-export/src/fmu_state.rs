@@ -15,8 +15,9 @@ const MAGIC: &[u8; 8] = b"FMI2STAT";
 /// 2: the model's bytes carry the screen simulator's snapshot without a magic, version or
 /// checksum of its own. 3: the parameters, settings and inputs once, the snapshot only what a
 /// run changes (FMU version 0.4.0). 4: the modelIdentifier after the GUID, so that a state of
-/// another model (another feed layout of the screen) is refused naming it (0.5.0).
-pub const FORMAT_VERSION: u32 = 4;
+/// another model (another feed layout of the screen) is refused naming it (0.5.0). 5: the
+/// screen's energy accounts in the order of its list of laws.
+pub const FORMAT_VERSION: u32 = 5;
 const CHECKSUM_LEN: usize = 16;
 
 /// What a serialized FMU state holds besides the model's own bytes.

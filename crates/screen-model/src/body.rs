@@ -1,7 +1,8 @@
 //! Body and vibrator: paper eq. 2a–2f with the interaction forces `P_x`, `P_y` eliminated
-//! (docs/model.md, "Body and vibrator"), in the form `A·qdd = b` for `qdd = (xdd, ydd, alphadd, phidd)`.
+//! (docs/model.md, "Body and vibrator"), in the form `A·qdd = b` for `qdd = (xdd, ydd, alphadd, phidd)`,
+//! and its solution under the constraints of held modes.
 
-use nalgebra::{Matrix4, Vector4};
+use nalgebra::{Matrix2, Matrix4, Matrix6, Vector2, Vector4, Vector6};
 
 use crate::model::Model;
 
@@ -31,33 +32,166 @@ pub fn mass_matrix(model: &Model, (s, c): (f64, f64)) -> Matrix4<f64> {
     )
 }
 
-/// Generalized forces on the body from everything but the feed.
-pub struct BodyLoads {
-    /// `S1x + S2x`, `S1y + S2y`, and the ropes' moment `h·(S1x + S2x) + a·(S1y − S2y)`.
-    pub rope: [f64; 3],
-    /// `M_o`: bearing resistance moment (eq. 2g).
-    pub bearing_moment: f64,
-    /// `M`: drive moment.
-    pub drive_moment: f64,
-    /// `Q_x`, `Q_y`: feeding and discharge forces.
-    pub q_x: f64,
-    pub q_y: f64,
-}
-
-/// The vector `b` without the feed's forces (those enter through the sieve's Jacobians),
-/// from `(sin(phi), cos(phi))`.
-pub fn b_vector(model: &Model, (s, c): (f64, f64), phid: f64, loads: &BodyLoads) -> Vector4<f64> {
+/// The vector `b` before the laws' loads: inertia and gravity of body and vibrator on
+/// `(x, y, alpha)`, the drive moment `M` on the vibrator; [`finish_b`] completes it after the
+/// laws have entered theirs (the sums keep this order: the trajectories depend on their last
+/// bits). From `(sin(phi), cos(phi))`.
+pub fn b_before_laws(model: &Model, (s, c): (f64, f64), phid: f64, drive_moment: f64) -> Vector4<f64> {
     let p = &model.p;
     let mt = p.m_o + p.m_n;
     let centrifugal = p.m_n * p.e * phid * phid;
     let gx = p.g * model.sin_beta;
     Vector4::new(
-        mt * gx - centrifugal * c + loads.rope[0] + loads.q_x,
-        -mt * p.g * model.cos_beta + centrifugal * s + loads.rope[1] + loads.q_y,
-        p.h_o * (p.m_n * gx - centrifugal * c) + loads.bearing_moment + loads.rope[2],
-        // cos(phi + beta), expanded to save a second cosine.
-        loads.drive_moment - loads.bearing_moment - p.m_n * p.g * p.e * (c * model.cos_beta - s * model.sin_beta),
+        mt * gx - centrifugal * c,
+        -mt * p.g * model.cos_beta + centrifugal * s,
+        p.h_o * (p.m_n * gx - centrifugal * c),
+        drive_moment,
     )
+}
+
+/// Adds to `b` the feeding and discharge forces `Q_x`, `Q_y` and gravity's moment on the
+/// vibrator; the feed's forces enter through the sieve's Jacobians after.
+pub fn finish_b(model: &Model, (s, c): (f64, f64), q_x: f64, q_y: f64, b: &mut Vector4<f64>) {
+    let p = &model.p;
+    b[0] += q_x;
+    b[1] += q_y;
+    // cos(phi + beta), expanded to save a second cosine.
+    b[3] -= p.m_n * p.g * p.e * (c * model.cos_beta - s * model.sin_beta);
+}
+
+/// The body's system takes at most this many rows of held constraints.
+pub const ROWS: usize = 2;
+
+/// A held constraint on the body's motion, `n·qdd = curvature`: `n` the generalized force of a
+/// unit of its multiplier, `rate = −n·qd` the rate it holds at zero.
+#[derive(Clone, Copy, Debug)]
+pub struct Row {
+    pub n: [f64; 4],
+    pub curvature: f64,
+    pub rate: f64,
+}
+
+/// The constraints held modes put on the body: rows with multipliers, and the vibrator tied
+/// to the body (`phid = alphad`, a moment between them holding it).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Held {
+    pub rows: [Option<Row>; ROWS],
+    pub tie: bool,
+}
+
+impl Held {
+    fn any_row(&self) -> bool {
+        self.rows.iter().any(Option::is_some)
+    }
+}
+
+/// Solves the body's system `a·qdd = b` under the held constraints; writes the rows'
+/// multipliers and returns the accelerations and the tie's moment.
+#[inline(always)]
+pub fn solve_held(
+    mut a: Matrix4<f64>,
+    mut b: Vector4<f64>,
+    held: &Held,
+    multipliers: &mut [f64; ROWS],
+) -> (Vector4<f64>, f64) {
+    let vibrator = held.tie.then(|| tie_vibrator(&mut a, &mut b));
+    let mut qdd = if held.any_row() {
+        solve_with_rows(&a, &b, &held.rows, multipliers)
+    } else {
+        solve_cofactors(&a, &b).or_else(|| a.lu().solve(&b)).unwrap_or_else(|| Vector4::repeat(f64::NAN))
+    };
+    let mut tie_moment = 0.0;
+    if let Some((row, rhs)) = vibrator {
+        qdd[3] = qdd[2];
+        tie_moment = rhs - row.dot(&qdd);
+    }
+    (qdd, tie_moment)
+}
+
+/// Ties the vibrator to the body (`phidd = alphadd`) in `a·qdd = b`, whose rows 2 and 3 carry
+/// the moment between them with `+` and `−`: in the coordinates `(x, y, alpha, phi − alpha)`
+/// the moment drops out of the sum of those rows, and the relative acceleration is zero.
+/// Returns the vibrator's row, from which the moment follows, `M = b_3 − a_3·qdd`.
+pub fn tie_vibrator(a: &mut Matrix4<f64>, b: &mut Vector4<f64>) -> (Vector4<f64>, f64) {
+    let (row, rhs) = (a.row(3).transpose(), b[3]);
+    for c in 0..4 {
+        a[(2, c)] += row[c];
+    }
+    for r in 0..3 {
+        a[(r, 2)] += a[(r, 3)];
+    }
+    a.row_mut(3).fill(0.0);
+    a.column_mut(3).fill(0.0);
+    a[(3, 3)] = 1.0;
+    (b[2], b[3]) = (b[2] + rhs, 0.0);
+    (row, rhs)
+}
+
+/// Solves `A·qdd = b + Σ λ_i·n_i` with `n_i·qdd = curvature_i` for the held rows, whose
+/// multipliers `λ_i` it writes.
+fn solve_with_rows(
+    a: &Matrix4<f64>,
+    b: &Vector4<f64>,
+    rows: &[Option<Row>; ROWS],
+    multipliers: &mut [f64; ROWS],
+) -> Vector4<f64> {
+    let mut big = Matrix6::zeros();
+    let mut rhs = Vector6::zeros();
+    big.fixed_view_mut::<4, 4>(0, 0).copy_from(a);
+    rhs.fixed_rows_mut::<4>(0).copy_from(b);
+    for (i, held) in rows.iter().enumerate() {
+        let r = 4 + i;
+        let Some(row) = held else {
+            big[(r, r)] = 1.0;
+            continue;
+        };
+        for k in 0..4 {
+            big[(k, r)] = -row.n[k];
+            big[(r, k)] = row.n[k];
+        }
+        rhs[r] = row.curvature;
+    }
+    let z = big.lu().solve(&rhs).unwrap_or_else(|| Vector6::repeat(f64::NAN));
+    for (i, held) in rows.iter().enumerate() {
+        if held.is_some() {
+            multipliers[i] = z[4 + i];
+        }
+    }
+    z.fixed_rows::<4>(0).into_owned()
+}
+
+/// The change of the body's rates that holds the rates of the held rows at exactly zero with
+/// the smallest change of its kinetic energy, `qd += A⁻¹·N·λ`, a tied vibrator going along;
+/// `None` where the system is singular.
+pub fn project_rates(model: &Model, phi: f64, held: &Held) -> Option<Vector4<f64>> {
+    let mut a = mass_matrix(model, phi.sin_cos());
+    if held.tie {
+        tie_vibrator(&mut a, &mut Vector4::zeros());
+    }
+    let a_inv = a.try_inverse()?;
+    // The held rows' directions; a row not held gets a unit row that leaves it alone.
+    let mut n = [Vector4::zeros(); ROWS];
+    let mut gram = Matrix2::identity();
+    let mut rate = Vector2::zeros();
+    for (i, row) in held.rows.iter().enumerate() {
+        if let Some(row) = row {
+            n[i] = Vector4::from(row.n);
+            rate[i] = row.rate;
+        }
+    }
+    for r in 0..ROWS {
+        for c in 0..ROWS {
+            if held.rows[r].is_some() && held.rows[c].is_some() {
+                gram[(r, c)] = n[r].dot(&(a_inv * n[c]));
+            }
+        }
+    }
+    let s = gram.lu().solve(&rate)?;
+    let mut dqd = a_inv * (n[0] * s[0] + n[1] * s[1]);
+    if held.tie {
+        dqd[3] = dqd[2];
+    }
+    Some(dqd)
 }
 
 /// Solves `a·x = b` by cofactors: `a` is the mass matrix (symmetric, positive definite) plus

@@ -1,10 +1,10 @@
-//! Mechanical energy of the machine: kinetic, gravity, ropes and contact springs.
+//! Mechanical energy of the machine: kinetic, gravity, and what the laws' springs store.
 
 use nalgebra::Vector4;
 
 use crate::body::mass_matrix;
 use crate::model::Model;
-use crate::ropes;
+use crate::modes::{each_law, EachLaw, Losses, Member, Motion};
 use crate::state::*;
 
 /// Total mechanical energy, J, up to a constant.
@@ -23,20 +23,23 @@ pub fn mechanical(model: &Model, y: &State) -> f64 {
             gravity += p.g * model.m_elem[j] * height(y[x_layer(i)], y[y_elem(i, j)]);
         }
     }
-    let rk = ropes::kinematics(model, [y[X], y[Y], y[ALPHA]], [0.0; 3]);
-    let ropes_energy: f64 = rk.f.iter().map(|&f| ropes::potential(model, f)).sum();
-    let mut contacts = 0.0;
-    for j in 0..COLUMNS {
-        for c in 0..LAYERS {
-            let below = if c == 0 { y[Y] + model.lever[j] * y[ALPHA] } else { y[y_elem(c - 1, j)] };
-            let d = (below - y[y_elem(c, j)]).max(0.0);
-            contacts += 0.5 * model.contact_stiffness(c) * d * d;
+    kinetic + gravity + stored(model, y)
+}
+
+/// The energy the laws' springs store, J.
+fn stored(model: &Model, y: &State) -> f64 {
+    struct Stored<'a>(&'a Model, Motion, f64);
+    impl EachLaw for Stored<'_> {
+        fn law<L: Member>(&mut self) {
+            self.2 += L::stored(self.0, L::relation_of(&self.1));
         }
     }
-    kinetic + gravity + ropes_energy + contacts
+    let mut stored = Stored(model, Motion::of(model, coordinates(y)), 0.0);
+    each_law(&mut stored);
+    stored.2
 }
 
 /// Energy put in minus energy dissipated so far: the mechanical energy must change by this.
 pub fn net_input(y: &State) -> f64 {
-    y[W_DRIVE] - y[D_BEARING] - y[D_ROPE] - y[D_IMPACT] - y[D_FRICTION]
+    y[W_DRIVE] - Losses::of(y).total()
 }

@@ -10,7 +10,7 @@
 
 use std::ops::{Add, Mul, Sub};
 
-use crate::state::LAYERS;
+use crate::layout::LAYERS;
 
 /// Masses of the blocks a stack can form: `mass[n − 1]` of n equal bodies, and its inverse.
 #[derive(Clone, Copy, Debug)]

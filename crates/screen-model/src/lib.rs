@@ -4,23 +4,29 @@
 //!
 //! Where each equation lives (`docs/model.md` states each with its number, its form and its
 //! home, function by function):
-//! - eq. 2a–2f (body and vibrator, `P_x`, `P_y` eliminated): [`body`]
+//! - eq. 2a–2f (body and vibrator, `P_x`, `P_y` eliminated) and its solution under held
+//!   constraints: [`body`]
 //! - eq. 2g (bearing), eq. 6 (rope hysteresis), eq. 12–17 (impact law, friction), each law
-//!   with its modes, switching functions, transitions and holds, behind one interface: [`laws`]
+//!   with its relation (what it reads of the motion, where its forces act, what it stores and
+//!   dissipates), modes, switching functions, transitions and holds, behind one interface: [`laws`]
 //! - eq. 7–11 (rope elongation, swing, force components): [`ropes`]
-//! - eq. 18–19 (feed elements and layers): [`feed`]; the right-hand side in its stages, the
-//!   feed's coupling to the body among them: [`rhs`]
-//! - the machine's list of laws and their modes: [`modes`]; the consistency rounds: [`switching`]
+//! - eq. 18–19 (feed elements and layers): [`feed`]; what the laws act on and read back:
+//!   [`assembly`]; the right-hand side in its stages, naming no law: [`rhs`]
+//! - the machine's list of laws, their modes and accounts: [`modes`]; the consistency rounds:
+//!   [`switching`]
+//! - the coordinates: [`layout`]; the state with its accounts: [`state`]
 //! - the rest state: [`rest`]; energy: [`energy`]
 #![forbid(unsafe_code)]
 // The kernels index states, stages and columns the way the equations do.
 #![allow(clippy::needless_range_loop)]
 
+pub mod assembly;
 pub mod body;
 pub mod energy;
 pub mod feed;
 pub mod integrate;
 pub mod laws;
+pub mod layout;
 pub mod measure;
 pub mod model;
 pub mod modes;

@@ -1,8 +1,8 @@
 //! The parameters with the constants derived from them once, shared by every evaluation.
 
 use crate::feed::Stack;
+use crate::layout::{COLUMNS, CONTACTS, LAYERS};
 use crate::params::{ParamError, Params};
-use crate::state::{COLUMNS, CONTACTS, LAYERS};
 
 /// The area of one column's contacts against one of the paper's four columns, whose contacts
 /// `k0` and `k1` give: a column covers 1/C of the riddle, and a contact's stiffness goes with

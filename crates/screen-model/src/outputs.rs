@@ -3,6 +3,7 @@
 use crate::body::interaction_force;
 use crate::energy;
 use crate::model::Model;
+use crate::modes::Losses;
 use crate::rhs::Forces;
 use crate::state::*;
 
@@ -39,11 +40,8 @@ pub struct Outputs {
     pub energy: f64,
     /// Work of the drive moment, J.
     pub drive_work: f64,
-    /// Energy dissipated in the bearings, the rope hysteresis, the impacts and by friction, J.
-    pub bearing_loss: f64,
-    pub rope_loss: f64,
-    pub impact_loss: f64,
-    pub friction_loss: f64,
+    /// Energy each law has dissipated, J.
+    pub losses: Losses,
 }
 
 impl Outputs {
@@ -69,10 +67,7 @@ impl Outputs {
             sieve_y: std::array::from_fn(|j| y[Y] + model.lever[j] * y[ALPHA]),
             energy: energy::mechanical(model, y),
             drive_work: y[W_DRIVE],
-            bearing_loss: y[D_BEARING],
-            rope_loss: y[D_ROPE],
-            impact_loss: y[D_IMPACT],
-            friction_loss: y[D_FRICTION],
+            losses: Losses::of(y),
         }
     }
 }

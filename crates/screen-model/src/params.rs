@@ -3,7 +3,7 @@
 /// A parameter that cannot describe a machine: its name, value and why.
 pub use param_error::ParamError;
 
-use crate::state::{COLUMNS, LAYERS, PAPER_LAYOUT, SHARE_NAMES};
+use crate::layout::{COLUMNS, LAYERS, PAPER_LAYOUT, SHARE_NAMES};
 
 /// The feed's share of each column, indexed by column (a type of its own: a struct field of a
 /// const-sized array type copied by `..base` in a closure stops rustc 1.95 with a broken MIR).

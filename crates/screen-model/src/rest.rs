@@ -5,7 +5,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use crate::model::Model;
-use crate::modes::{Bearing, Modes, Rope, RopeMode, NG};
+use crate::modes::{each_law, EachLaw, Member, Modes, NG};
 use crate::rhs::{evaluate, Form};
 use crate::state::*;
 
@@ -15,8 +15,7 @@ const MAX_ITERATIONS: usize = 50;
 /// Computes the rest state: the body's balance by Newton's method on the accelerations that
 /// the right-hand side gives, with the feed stuck and sticking.
 pub fn rest_state(model: &Model) -> (State, Modes) {
-    // The balance is sought on the ropes' loading branch; at rest they then hold still.
-    let modes = Modes { rope: [RopeMode { branch: Rope::Loading, taut: true }; 2], ..Modes::rest() };
+    let modes = modes_while(model, true);
     let mut q = Vector3::zeros();
     let accelerations = |q: &Vector3<f64>| {
         let y = place(model, q);
@@ -41,26 +40,39 @@ pub fn rest_state(model: &Model) -> (State, Modes) {
             None => break,
         }
     }
-    // A bearing with a constant resistance holds the vibrator at rest.
-    let bearing = if model.p.m_r > 0.0 { Bearing::Held } else { Bearing::Rest };
-    (place(model, &q), Modes { bearing: [bearing], ..Modes::rest() })
+    (place(model, &q), modes_while(model, false))
+}
+
+/// Each element's mode while the balance is sought ([`crate::laws::Law::BALANCE`]) or, once it
+/// is found, at rest ([`crate::laws::Law::at_rest`]).
+fn modes_while(model: &Model, seeking: bool) -> Modes {
+    struct Rest<'a>(&'a Model, bool, Modes);
+    impl EachLaw for Rest<'_> {
+        fn law<L: Member>(&mut self) {
+            for (k, mode) in L::of_mut(&mut self.2).iter_mut().enumerate() {
+                *mode = if self.1 { L::BALANCE } else { L::at_rest(&L::coefficients(self.0, k)) };
+            }
+        }
+    }
+    let mut rest = Rest(model, seeking, Modes::REST);
+    each_law(&mut rest);
+    rest.2
 }
 
 /// The machine at rest with the body at `q = (x, y, alpha)`: the unbalance hanging at
-/// `phi + beta = −pi/2`, each feed column compressed by the weight it carries.
+/// `phi + beta = −pi/2`, each law's elements where it places them ([`crate::laws::Law::settle`]).
 fn place(model: &Model, q: &Vector3<f64>) -> State {
+    struct Settle<'a>(&'a Model, &'a mut Coordinates);
+    impl EachLaw for Settle<'_> {
+        fn law<L: Member>(&mut self) {
+            L::settle(self.0, self.1);
+        }
+    }
     let mut y = [0.0; N];
     y[X] = q[0];
     y[Y] = q[1];
     y[ALPHA] = q[2];
     y[PHI] = -std::f64::consts::FRAC_PI_2 - model.p.beta;
-    for j in 0..COLUMNS {
-        let weight = model.m_elem[j] * model.p.g * model.cos_beta;
-        let mut level = q[1] + model.lever[j] * q[2];
-        for c in 0..LAYERS {
-            level -= (LAYERS - c) as f64 * weight / model.contact_stiffness(c);
-            y[y_elem(c, j)] = level;
-        }
-    }
+    each_law(&mut Settle(model, coordinates_mut(&mut y)));
     y
 }

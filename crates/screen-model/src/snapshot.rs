@@ -5,7 +5,8 @@
 //! the magic, the format version and the checksum, and the parameters, settings and inputs
 //! once, as its variables' values; a restored simulator is built from those
 //! ([`Simulator::from_snapshot`]). A change of this layout bumps that container's version.
-//! Layout (little endian): time, state (53 f64), modes, proposed step, remembered steps
+//! Layout (little endian): time, state (`N` f64: the coordinates, the drive's work, the laws'
+//! accounts), modes, proposed step, remembered steps
 //! ([`StepMemory`]), work counters (6 u64),
 //! running measures (`Measures::VALUES` f64).
 

@@ -1,57 +1,14 @@
-//! The state vector: the body's and the vibrator's 8 numbers, the feed's `2·C·L + 2·L`
-//! (docs/model.md, "Frames, coordinates and state") and five energy accounts; the layout
-//! (`C` columns, `L` layers) is this build's (`SCREEN_LAYOUT`, build.rs), 4 × 4 by default.
+//! The state vector: the machine's coordinates ([`crate::layout`]) and the energy accounts, the
+//! drive's work and one for what each law of the machine dissipates ([`crate::modes`]).
 
-include!(concat!(env!("OUT_DIR"), "/layout.rs"));
-/// Number of normal contacts: one under each element of each column.
-pub const CONTACTS: usize = COLUMNS * LAYERS;
+pub use crate::layout::*;
+use crate::modes::LAWS;
 
-/// `x`: displacement of `c_o` along the riddle, m.
-pub const X: usize = 0;
-/// `y`: displacement of `c_o` normal to the riddle, m.
-pub const Y: usize = 1;
-/// `alpha`: rotation of the body, clockwise positive, rad.
-pub const ALPHA: usize = 2;
-/// `phi`: absolute angle of the vibrator, rad.
-pub const PHI: usize = 3;
-/// Offset of the rate of a coordinate: `X + RATE` is `xdot`.
-pub const RATE: usize = 4;
-/// The feed's blocks of the state, one after another: the elements' displacements and rates
-/// (layer by layer), then the layers' displacements and rates.
-const FEED_Y: usize = 8;
-const FEED_YD: usize = FEED_Y + CONTACTS;
-const LAYER_X: usize = FEED_YD + CONTACTS;
-const LAYER_XD: usize = LAYER_X + LAYERS;
-
-/// `y_ij`: normal displacement of feed element (i, j) from its resting place, m.
-pub const fn y_elem(i: usize, j: usize) -> usize {
-    FEED_Y + COLUMNS * i + j
-}
-/// `ydot_ij`, m/s.
-pub const fn yd_elem(i: usize, j: usize) -> usize {
-    FEED_YD + COLUMNS * i + j
-}
-/// `x_i`: displacement of layer i along the riddle, m.
-pub const fn x_layer(i: usize) -> usize {
-    LAYER_X + i
-}
-/// `xdot_i`, m/s.
-pub const fn xd_layer(i: usize) -> usize {
-    LAYER_XD + i
-}
-/// Number of physical states.
-pub const PHYSICAL: usize = LAYER_XD + LAYERS;
-
-/// Energy accounts, integrated with the motion (J): the work of the drive moment and
-/// what the bearings, the rope hysteresis, the impacts and the friction dissipate.
+/// The work of the drive moment, J; the laws' accounts follow it, in the order of their list.
 pub const W_DRIVE: usize = PHYSICAL;
-pub const D_BEARING: usize = PHYSICAL + 1;
-pub const D_ROPE: usize = PHYSICAL + 2;
-pub const D_IMPACT: usize = PHYSICAL + 3;
-pub const D_FRICTION: usize = PHYSICAL + 4;
 
 /// Length of the integrated vector.
-pub const N: usize = PHYSICAL + 5;
+pub const N: usize = PHYSICAL + 1 + LAWS;
 
 /// The integrated vector.
 pub type State = [f64; N];
@@ -95,4 +52,16 @@ impl Inputs {
     pub fn is_finite(&self) -> bool {
         [self.m, self.q_x, self.q_y, self.m_rate, self.q_x_rate, self.q_y_rate].iter().all(|v| v.is_finite())
     }
+}
+
+/// The coordinates and their rates in the state `y`.
+#[inline(always)]
+pub fn coordinates(y: &State) -> &Coordinates {
+    y[..PHYSICAL].try_into().expect("the coordinates lead the state")
+}
+
+/// The coordinates and their rates in the state `y`, to change.
+#[inline(always)]
+pub fn coordinates_mut(y: &mut State) -> &mut Coordinates {
+    (&mut y[..PHYSICAL]).try_into().expect("the coordinates lead the state")
 }

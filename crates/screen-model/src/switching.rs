@@ -2,6 +2,9 @@
 //! and the search for a consistent set of modes after an event, for every law of the machine
 //! alike ([`crate::modes::each_law`]).
 
+use nalgebra::Vector4;
+
+use crate::body::{project_rates, Held};
 use crate::laws::MAX_FUNCTIONS;
 use crate::model::Model;
 use crate::modes::{each_law, EachLaw, Member, Modes, NG};
@@ -35,18 +38,42 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
                 if now.held() && !was.held() {
                     newly_held = true;
                     if L::HOLDS_EACH {
-                        L::hold(m, y, modes, k);
+                        L::hold(m, coordinates_mut(y), L::of(modes), k);
                     }
                 }
             }
             if newly_held && !L::HOLDS_EACH {
-                L::hold(m, y, modes, 0);
+                hold_through_body(m, y, modes);
             }
         }
     }
     let mut switch = Switch(m, y, modes, g, false);
     each_law(&mut switch);
     switch.4
+}
+
+/// Sets the rates that the held constraints on the body hold to exactly zero, by the smallest
+/// change of the body's kinetic energy; the elements that held modes join to the body go along.
+fn hold_through_body(m: &Model, y: &mut State, modes: &Modes) {
+    struct Constrain<'a>(&'a Model, &'a Motion, &'a Modes, Held);
+    impl EachLaw for Constrain<'_> {
+        fn law<L: Member>(&mut self) {
+            L::constrain(self.0, L::relation_of(self.1), L::of(self.2), &mut self.3);
+        }
+    }
+    struct Carry<'a>(&'a Model, &'a mut Coordinates, &'a Modes, Vector4<f64>);
+    impl EachLaw for Carry<'_> {
+        fn law<L: Member>(&mut self) {
+            L::carry(self.0, self.1, L::of(self.2), &self.3);
+        }
+    }
+    let mut constrain = Constrain(m, &Motion::of(m, coordinates(y)), modes, Held::default());
+    each_law(&mut constrain);
+    let Some(dqd) = project_rates(m, y[PHI], &constrain.3) else { return };
+    for k in 0..4 {
+        y[k + RATE] += dqd[k];
+    }
+    each_law(&mut Carry(m, coordinates_mut(y), modes, dqd));
 }
 
 /// Modes that a state's rates rule out are replaced by the ones its rates imply: a closed
@@ -59,11 +86,11 @@ pub fn modes_from_rates(m: &Model, y: &State, modes: &mut Modes) {
         fn law<L: Member>(&mut self) {
             let Self(m, motion, modes) = self;
             for (k, mode) in L::of_mut(modes).iter_mut().enumerate() {
-                *mode = mode.implied(&L::coefficients(m, k), &L::local(motion, k));
+                *mode = mode.implied(&L::coefficients(m, k), &L::local(L::relation_of(motion), k));
             }
         }
     }
-    each_law(&mut Implied(m, Motion::of(m, y), modes));
+    each_law(&mut Implied(m, Motion::of(m, coordinates(y)), modes));
 }
 
 /// The modes could not be made consistent: they keep switching at one instant.

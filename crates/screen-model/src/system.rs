@@ -96,7 +96,7 @@ impl<E: Excitation> Hybrid<N, NG> for ScreenSystem<'_, E> {
         if self.law_form == LawForm::Literal {
             g.fill(f64::MAX);
         } else {
-            Motion::of(self.model, y).switching(self.model, modes, g);
+            Motion::of(self.model, coordinates(y)).switching(self.model, modes, g);
         }
     }
 

@@ -11,7 +11,7 @@ use screen_model::{Inputs, Outputs, Params, Settings, Simulator};
 
 /// The four dissipation accounts of the outputs, J.
 fn losses(o: &Outputs) -> [f64; 4] {
-    [o.bearing_loss, o.rope_loss, o.impact_loss, o.friction_loss]
+    [o.losses.bearing, o.losses.rope, o.losses.contact, o.losses.friction]
 }
 
 /// The conservative machine (`beta = 0`, `mu = 0`, `psi = 0`, `c = 0`, `M_r = 0`, `R = 1`)
@@ -87,10 +87,10 @@ fn drive_work_balances_energy_and_losses() {
         println!(
             "feed {feed}: work {:.3} J = energy {change:.3} + bearing {:.3} + rope {:.3} + impact {:.3} + friction {:.3}, imbalance {:.2e} of the work; trapezoid work {work:.3}, bearing {bearing:.3}",
             o.drive_work,
-            o.bearing_loss,
-            o.rope_loss,
-            o.impact_loss,
-            o.friction_loss,
+            o.losses.bearing,
+            o.losses.rope,
+            o.losses.contact,
+            o.losses.friction,
             imbalance / o.drive_work
         );
         assert!(imbalance.abs() <= 5e-3 * o.drive_work, "feed {feed}: imbalance {imbalance} J of {} J", o.drive_work);
@@ -98,9 +98,9 @@ fn drive_work_balances_energy_and_losses() {
         assert!(decrease <= 1e-9 * o.drive_work, "feed {feed}: a loss decreased by {decrease} J");
         assert!((work / o.drive_work - 1.0).abs() < 1e-3, "feed {feed}: work {} J vs ∫M·omega {work} J", o.drive_work);
         assert!(
-            (bearing / o.bearing_loss - 1.0).abs() < 1e-3,
+            (bearing / o.losses.bearing - 1.0).abs() < 1e-3,
             "feed {feed}: bearing {} J vs {bearing} J",
-            o.bearing_loss
+            o.losses.bearing
         );
     }
 }

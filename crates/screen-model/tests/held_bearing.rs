@@ -55,7 +55,7 @@ fn a_moment_short_of_the_half_turn_leaves_the_vibrator_held() {
     let e0 = sim.outputs().energy;
     let swing = run(&mut sim, SHORT_OF_THE_TOP, 1.5, |_| ());
     assert_eq!(sim.modes().bearing(), Bearing::Held, "the vibrator is not held at {} s", sim.time());
-    let (phi, loss) = (sim.state()[PHI], sim.outputs().bearing_loss);
+    let (phi, loss) = (sim.state()[PHI], sim.outputs().losses.bearing);
     let mut worst = (0.0f64, 0.0f64);
     let held = run(&mut sim, SHORT_OF_THE_TOP, 1.5, |s| {
         let y = s.state();
@@ -66,7 +66,7 @@ fn a_moment_short_of_the_half_turn_leaves_the_vibrator_held() {
         assert!(m_o.abs() <= p.m_r, "{} s: the bearing carries {m_o} N·m", s.time());
     });
     let o = sim.outputs();
-    let lost = o.bearing_loss + o.rope_loss + o.impact_loss + o.friction_loss;
+    let lost = o.losses.bearing + o.losses.rope + o.losses.contact + o.losses.friction;
     let imbalance = o.drive_work - (o.energy - e0) - lost;
     println!(
         "held at phi = {phi:.6} rad, moved {:.2e} rad; most evaluations per step {swing} (swing), {held} (held); \
@@ -78,7 +78,7 @@ fn a_moment_short_of_the_half_turn_leaves_the_vibrator_held() {
     );
     assert!(swing < 1000 && held < 1000, "{swing} and {held} right-hand sides in one step");
     assert!(worst.0 < 1e-12, "relative speed {} rad/s while held", worst.0);
-    assert!((o.bearing_loss - loss).abs() < 1e-12, "the held bearing dissipated {} J", o.bearing_loss - loss);
+    assert!((o.losses.bearing - loss).abs() < 1e-12, "the held bearing dissipated {} J", o.losses.bearing - loss);
     assert!(imbalance.abs() < 1e-4 * o.drive_work.abs(), "imbalance {imbalance} J of {} J", o.drive_work);
 }
 

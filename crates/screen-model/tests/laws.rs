@@ -75,12 +75,12 @@ fn state() -> State {
 #[test]
 fn contact_force_is_the_impact_law_of_eq_12_to_16() {
     let m = machine();
-    let motion = Motion::of(&m, &state());
+    let motion = Motion::of(&m, coordinates(&state()));
     // d = −0.0218 + 0.0219, −0.0219 + 0.0220, −0.0220 + 0.0218, −0.0218 + 0.0221;
     // ḋ = 0.245 − 0.3, 0.3 − 0.1, 0.1 − 0.1, 0.1 − 0.4.
     let by_hand = [(1e-4, -0.055, 250.0), (1e-4, 0.2, 2000.0), (-2e-4, 0.0, 0.0), (3e-4, -0.3, 1500.0)];
     for (c, (d, dd, force)) in by_hand.into_iter().enumerate() {
-        let Gap { d: pen, dd: rate } = motion.gaps[contact(0, c)];
+        let Gap { d: pen, dd: rate } = motion.contact[contact(0, c)];
         // The positions are decimal inputs of magnitude 0.02: their rounding is that of 0.02.
         assert!((pen - d).abs() <= ULPS * f64::EPSILON * 0.02, "level {c}: d = {pen}, by hand {d}");
         assert!((rate - dd).abs() <= ULPS * f64::EPSILON * 0.4, "level {c}: ḋ = {rate}, by hand {dd}");
@@ -106,11 +106,11 @@ fn contact_force_is_the_impact_law_of_eq_12_to_16() {
 #[test]
 fn friction_is_coulombs_law_of_eq_17() {
     let m = machine();
-    let motion = Motion::of(&m, &state());
+    let motion = Motion::of(&m, coordinates(&state()));
     // v = 0.3 − 0.1075, 0.25 − 0.3, 0.25 − 0.25, −0.1 − 0.25.
     let by_hand = [(0.1925, -100.0), (-0.05, 100.0), (0.0, 0.0), (-0.35, 100.0)];
     for (i, (v, force)) in by_hand.into_iter().enumerate() {
-        let slip = motion.slip[i];
+        let slip = motion.friction[i];
         assert!((slip - v).abs() <= ULPS * f64::EPSILON * 0.3, "interface {i}: v = {slip}, by hand {v}");
         assert_eq!(friction_force(0.4, 250.0, sgn(slip)), force, "interface {i}");
     }
@@ -126,7 +126,7 @@ fn friction_is_coulombs_law_of_eq_17() {
 #[test]
 fn rope_elongation_carries_its_second_order_term() {
     let m = machine();
-    let r = Motion::of(&m, &state()).ropes;
+    let r = Motion::of(&m, coordinates(&state())).rope;
     // δ_1 = (0.0102·0.8 − 0.019·0.6)/1 = −0.00324; δ_2 = (0.00816 − 0.0126)/0.5 = −0.00888.
     assert_close("delta_1", r.delta[0], -0.00324);
     assert_close("delta_2", r.delta[1], -0.00888);
@@ -156,7 +156,7 @@ fn rope_elongation_carries_its_second_order_term() {
 fn rope_forces_are_the_gradient_of_the_elongation() {
     let m = machine();
     let y = state();
-    let delta = Motion::of(&m, &y).ropes.delta;
+    let delta = Motion::of(&m, coordinates(&y)).rope.delta;
     let by_hand = [[-0.597408, 0.801944, 0.3412312], [-0.592896, 0.805328, -0.4619536]];
     let q = [y[X], y[Y], y[ALPHA]];
     let step = 1e-4;
@@ -201,7 +201,7 @@ fn rope_tension_is_the_hysteresis_of_eq_6() {
 #[test]
 fn bearing_moment_is_eq_2g() {
     let m = machine();
-    let rel = Motion::of(&m, &state()).rel;
+    let rel = Motion::of(&m, coordinates(&state())).bearing.rel;
     assert_close("phid − alphad", rel, -99.95);
     assert_close("M_o", bearing_moment(m.p.c, m.p.m_r, -100.0, sgn(rel)), -2.5);
     assert_close("M_o turning forwards", bearing_moment(m.p.c, m.p.m_r, 50.0, 1.0), 2.3e-4 * 2500.0 + 0.2);

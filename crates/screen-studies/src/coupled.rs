@@ -73,7 +73,7 @@ impl Hybrid<NC, NG> for Coupled<'_> {
     }
 
     fn switching_of_state(&self, _: f64, y: &[f64; NC], modes: &Modes, g: &mut [f64; NG]) {
-        Motion::of(self.model, &Self::split(y).0).switching(self.model, modes, g);
+        Motion::of(self.model, coordinates(&Self::split(y).0)).switching(self.model, modes, g);
     }
 
     fn bounded_by_force(&self, modes: &Modes, mask: &mut [bool; NG]) {

@@ -1,14 +1,13 @@
-//! The bearing's resistance (eq. 2g), its modes (the sign of the relative speed, free at
-//! rest, or held), their switching functions, their transitions, and the constraint of a held
-//! bearing: its rows in the body's system and its hold.
+//! The bearing's resistance (eq. 2g): its relation (the vibrator's speed relative to the
+//! body, the moment between them), its modes (the sign of the relative speed, free at rest, or
+//! held), their switching functions, their transitions, and the constraint of a held bearing:
+//! the vibrator tied to the body.
 
-use nalgebra::{Matrix4, Vector4};
-
-use super::{sgn, Law};
+use super::{mode_of, sgn, Law};
+use crate::assembly::{Assembly, Forces, Solved, Stage};
+use crate::body::Held;
+use crate::layout::{Coordinates, ALPHA, PHI, RATE};
 use crate::model::Model;
-use crate::modes::Modes;
-use crate::rhs::{Motion, Reactions};
-use crate::state::{State, ALPHA, PHI, RATE};
 
 /// Mode of the bearing: the `sgn(phid − alphad)` it holds, or the relative speed held at zero.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -100,25 +99,56 @@ impl Resistance {
     }
 }
 
+impl Bearing {
+    /// The moment `M_o` under `modes` or the literal law; a held bearing's is the tie's,
+    /// `held` (`0.0` before the body's system is solved).
+    #[inline(always)]
+    fn moment(model: &Model, at: &Turning, modes: Option<&[Self]>, held: f64) -> f64 {
+        Self::force(mode_of(modes, 0), &Self::coefficients(model, 0), at).unwrap_or(held)
+    }
+}
+
+/// The moment acts on the body with `+` and on the vibrator with `−`.
 impl Law for Bearing {
     type Coefficients = Resistance;
+    type Relation = Turning;
     type Local = Turning;
     /// The held bearing's moment `M_o`.
     type Reaction = f64;
     const FUNCTIONS: usize = 2;
     const REST: Self = Bearing::Rest;
+    const STAGE: Stage = Stage::Body;
 
     #[inline(always)]
     fn coefficients(model: &Model, _: usize) -> Resistance {
         Resistance { c: model.p.c, m_r: model.p.m_r, eps_v: model.eps_v, eps_moment: model.eps_moment }
     }
     #[inline(always)]
-    fn local(motion: &Motion, _: usize) -> Turning {
-        Turning { phid: motion.phid, rel: motion.rel }
+    fn relation(_: &Model, y: &Coordinates) -> Turning {
+        let phid = y[PHI + RATE];
+        Turning { phid, rel: phid - y[ALPHA + RATE] }
     }
     #[inline(always)]
-    fn reaction(reactions: &Reactions, _: usize) -> f64 {
-        reactions.bearing
+    fn local(at: &Turning, _: usize) -> Turning {
+        *at
+    }
+    #[inline(always)]
+    fn reaction(_: &Turning, solved: &Solved, _: usize) -> f64 {
+        solved.tie_moment
+    }
+
+    #[inline(always)]
+    fn enter(model: &Model, at: &Turning, modes: Option<&[Self]>, to: &mut Assembly) {
+        let m_o = Self::moment(model, at, modes, 0.0);
+        to.b[2] += m_o;
+        to.b[3] -= m_o;
+    }
+    /// What the bearing dissipates: its moment times the relative speed.
+    #[inline(always)]
+    fn finish(model: &Model, at: &Turning, modes: Option<&[Self]>, solved: &Solved, forces: &mut Forces) -> f64 {
+        let m_o = Self::moment(model, at, modes, solved.tie_moment);
+        forces.bearing_moment = m_o;
+        m_o * at.rel
     }
 
     fn code(self) -> u8 {
@@ -164,31 +194,23 @@ impl Law for Bearing {
     fn implied(self, k: &Resistance, at: &Turning) -> Self {
         self.from_rates(at.rel, k.eps_v)
     }
+    /// A bearing with a constant resistance holds the vibrator at rest.
+    fn at_rest(k: &Resistance) -> Self {
+        if k.m_r > 0.0 {
+            Bearing::Held
+        } else {
+            Bearing::Rest
+        }
+    }
 
     /// The vibrator takes the body's rate: the relative speed is held from zero.
-    fn hold(_: &Model, y: &mut State, _: &Modes, _: usize) {
+    fn hold(_: &Model, y: &mut Coordinates, _: &[Self], _: usize) {
         y[PHI + RATE] = y[ALPHA + RATE];
     }
-}
-
-/// Holds the vibrator to the body (`phidd = alphadd`) in `a·qdd = b`, whose rows 2 and 3 carry
-/// the bearing's moment with `+` and `−` (here zero): in the coordinates `(x, y, alpha,
-/// phi − alpha)` the moment drops out of the sum of those rows, and the relative acceleration
-/// is zero. Returns the vibrator's row, from which the moment follows,
-/// `M_o = b_3 − a_3·qdd`: the rows a held bearing adds to the body's system.
-pub(crate) fn hold_vibrator(a: &mut Matrix4<f64>, b: &mut Vector4<f64>) -> (Vector4<f64>, f64) {
-    let (row, rhs) = (a.row(3).transpose(), b[3]);
-    for c in 0..4 {
-        a[(2, c)] += row[c];
+    /// A held bearing ties the vibrator to the body.
+    fn constrain(_: &Model, _: &Turning, modes: &[Self], held: &mut Held) {
+        held.tie |= modes[0].held();
     }
-    for r in 0..3 {
-        a[(r, 2)] += a[(r, 3)];
-    }
-    a.row_mut(3).fill(0.0);
-    a.column_mut(3).fill(0.0);
-    a[(3, 3)] = 1.0;
-    (b[2], b[3]) = (b[2] + rhs, 0.0);
-    (row, rhs)
 }
 
 #[cfg(test)]

@@ -1,11 +1,13 @@
-//! The impact law of a normal contact (eq. 12–16, after Michalczyk 2008), its modes, their
+//! The impact law of a normal contact (eq. 12–16, after Michalczyk 2008): its relation (the
+//! penetration under each feed element, the force on the column's stack), its modes, their
 //! switching functions, their transitions and the hold of a contact that sticks.
 
-use super::{sgn, Law};
+use nalgebra::Vector4;
+
+use super::{mode_of, sgn, Law};
+use crate::assembly::{Assembly, Forces, Solved, Stage};
+use crate::layout::{y_elem, yd_elem, Coordinates, ALPHA, COLUMNS, CONTACTS, LAYERS, RATE, Y};
 use crate::model::Model;
-use crate::modes::{contact, Modes};
-use crate::rhs::{Motion, Reactions};
-use crate::state::{yd_elem, State, ALPHA, LAYERS, RATE, Y};
 
 /// Mode of one normal contact: under layer 1 (level 0) or between layers (levels 1..3).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -121,14 +123,33 @@ pub struct Gap {
     pub dd: f64,
 }
 
-/// The contacts are numbered `LAYERS·j + c`: column j, level c.
+/// The index of the contact of column `j` at level `c`.
+pub const fn contact(j: usize, c: usize) -> usize {
+    LAYERS * j + c
+}
+
+/// The normal position and rate of what is below the element of column `j` at level `c`:
+/// the sieve under the column (`y + p_j·alpha`) at level 0, else the element below.
+#[inline(always)]
+fn below(model: &Model, y: &Coordinates, j: usize, c: usize) -> (f64, f64) {
+    if c == 0 {
+        (y[Y] + model.lever[j] * y[ALPHA], y[Y + RATE] + model.lever[j] * y[ALPHA + RATE])
+    } else {
+        (y[y_elem(c - 1, j)], y[yd_elem(c - 1, j)])
+    }
+}
+
+/// The contacts are numbered `LAYERS·j + c`: column j, level c ([`contact`]). Each pushes the
+/// element above it up its column and the body below it down, at the sieve under the column.
 impl Law for Contact {
     type Coefficients = Impact;
+    type Relation = [Gap; CONTACTS];
     type Local = Gap;
     /// The contact's force on the element above it.
     type Reaction = f64;
     const FUNCTIONS: usize = 2;
     const REST: Self = Contact::Stuck;
+    const STAGE: Stage = Stage::Normal;
 
     #[inline(always)]
     fn coefficients(model: &Model, element: usize) -> Impact {
@@ -136,12 +157,68 @@ impl Law for Contact {
         Impact { kc: model.kc[c], r: p.r, elastic: model.elastic_contacts(), eps_v: model.eps_v, eps_f: model.eps_f }
     }
     #[inline(always)]
-    fn local(motion: &Motion, element: usize) -> Gap {
-        motion.gaps[element]
+    fn relation(model: &Model, y: &Coordinates) -> [Gap; CONTACTS] {
+        let mut gaps = [Gap { d: 0.0, dd: 0.0 }; CONTACTS];
+        for j in 0..COLUMNS {
+            let (mut below, mut below_rate) = below(model, y, j, 0);
+            for c in 0..LAYERS {
+                let (pos, rate) = (y[y_elem(c, j)], y[yd_elem(c, j)]);
+                gaps[contact(j, c)] = Gap { d: below - pos, dd: below_rate - rate };
+                (below, below_rate) = (pos, rate);
+            }
+        }
+        gaps
     }
     #[inline(always)]
-    fn reaction(reactions: &Reactions, element: usize) -> f64 {
-        reactions.contact[element]
+    fn local(gaps: &[Gap; CONTACTS], element: usize) -> Gap {
+        gaps[element]
+    }
+    #[inline(always)]
+    fn reaction(_: &[Gap; CONTACTS], solved: &Solved, element: usize) -> f64 {
+        solved.normal_force[element / LAYERS][element % LAYERS]
+    }
+
+    #[inline(always)]
+    fn enter(model: &Model, gaps: &[Gap; CONTACTS], modes: Option<&[Self]>, at: &mut Assembly) {
+        for j in 0..COLUMNS {
+            let column = &mut at.columns[j];
+            for c in 0..LAYERS {
+                let k = contact(j, c);
+                match <Self as Law>::force(mode_of(modes, k), &Self::coefficients(model, k), &gaps[k]) {
+                    Some(f) => column.free[c] = f,
+                    None => column.held[c] = true,
+                }
+            }
+        }
+    }
+    /// What the impacts dissipate: each force less its spring's, times the penetration rate.
+    #[inline(always)]
+    fn finish(
+        model: &Model,
+        gaps: &[Gap; CONTACTS],
+        modes: Option<&[Self]>,
+        solved: &Solved,
+        forces: &mut Forces,
+    ) -> f64 {
+        let mut impact_loss = 0.0;
+        for j in 0..COLUMNS {
+            for c in 0..LAYERS {
+                let k = contact(j, c);
+                let spring = Self::spring(mode_of(modes, k), &Self::coefficients(model, k), &gaps[k]).unwrap_or(0.0);
+                impact_loss += (solved.normal_force[j][c] - spring) * gaps[k].dd;
+            }
+        }
+        forces.sieve_normal = (0..COLUMNS).map(|j| solved.normal_force[j][0]).sum();
+        impact_loss
+    }
+    /// `½·kc·d²` of each closed contact.
+    fn stored(model: &Model, gaps: &[Gap; CONTACTS]) -> f64 {
+        let mut energy = 0.0;
+        for (k, gap) in gaps.iter().enumerate() {
+            let d = gap.d.max(0.0);
+            energy += 0.5 * model.contact_stiffness(k % LAYERS) * d * d;
+        }
+        energy
     }
 
     fn code(self) -> u8 {
@@ -190,16 +267,40 @@ impl Law for Contact {
         self.from_rates(at.d, at.dd, k.eps_v)
     }
 
+    /// Each column compressed by the weight it carries: the contact at level c by that of the
+    /// `L − c` elements above it.
+    fn settle(model: &Model, y: &mut Coordinates) {
+        for j in 0..COLUMNS {
+            let weight = model.m_elem[j] * model.p.g * model.cos_beta;
+            let mut level = y[Y] + model.lever[j] * y[ALPHA];
+            for c in 0..LAYERS {
+                level -= (LAYERS - c) as f64 * weight / model.contact_stiffness(c);
+                y[y_elem(c, j)] = level;
+            }
+        }
+    }
+
     /// Gives the block above the contact the normal rate of what is below it.
-    fn hold(model: &Model, y: &mut State, modes: &Modes, element: usize) {
+    fn hold(model: &Model, y: &mut Coordinates, modes: &[Self], element: usize) {
         let (j, c) = (element / LAYERS, element % LAYERS);
-        let below = if c == 0 { y[Y + RATE] + model.lever[j] * y[ALPHA + RATE] } else { y[yd_elem(c - 1, j)] };
-        let delta = below - y[yd_elem(c, j)];
+        let delta = below(model, y, j, c).1 - y[yd_elem(c, j)];
         for i in c..LAYERS {
-            if i > c && modes.contact[contact(j, i)] != Contact::Stuck {
+            if i > c && modes[contact(j, i)] != Contact::Stuck {
                 break;
             }
             y[yd_elem(i, j)] += delta;
+        }
+    }
+
+    /// The stack standing on the sieve under each column takes its rate change.
+    fn carry(model: &Model, y: &mut Coordinates, modes: &[Self], dqd: &Vector4<f64>) {
+        for j in 0..COLUMNS {
+            for c in 0..LAYERS {
+                if modes[contact(j, c)] != Contact::Stuck {
+                    break;
+                }
+                y[yd_elem(c, j)] += dqd[1] + model.lever[j] * dqd[2];
+            }
         }
     }
 }

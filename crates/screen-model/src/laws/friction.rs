@@ -1,11 +1,14 @@
-//! Coulomb friction at an interface (eq. 17): the sieve under layer 1, or two layers; its
-//! modes, their switching functions, their transitions and the hold of an interface that sticks.
+//! Coulomb friction at an interface (eq. 17): the sieve under layer 1, or two layers. Its
+//! relation (the slip of each layer against what is below it, the traction on the layers'
+//! stack), its modes, their switching functions, their transitions and the hold of an
+//! interface that sticks.
 
-use super::{sgn, Law};
+use nalgebra::Vector4;
+
+use super::{mode_of, sgn, Law};
+use crate::assembly::{Assembly, Forces, Solved, Stage};
+use crate::layout::{xd_layer, Coordinates, ALPHA, LAYERS, RATE, X};
 use crate::model::Model;
-use crate::modes::Modes;
-use crate::rhs::{Motion, Reactions};
-use crate::state::{xd_layer, State, ALPHA, LAYERS, RATE, X};
 
 /// Mode of one friction interface (level 0: sieve–layer 1; level i: layer i–layer i+1).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -82,27 +85,69 @@ pub struct Traction {
     pub normal: f64,
 }
 
+/// The rate along the riddle of what is below layer `c`: the sieve point under the layers
+/// (`xd − w·alphad`) for layer 0, else the layer below.
+#[inline(always)]
+fn below_rate(model: &Model, y: &Coordinates, c: usize) -> f64 {
+    if c == 0 {
+        y[X + RATE] - model.p.w * y[ALPHA + RATE]
+    } else {
+        y[xd_layer(c - 1)]
+    }
+}
+
 /// The interfaces are numbered by the layer above them. The force of a mode is the traction
 /// per unit of the interface's normal load, which the accelerations give.
 impl Law for Friction {
     type Coefficients = Coulomb;
-    /// The slip velocity of the layer above against what is below it.
+    /// The slip velocity of each layer against what is below it.
+    type Relation = [f64; LAYERS];
     type Local = f64;
     type Reaction = Traction;
     const FUNCTIONS: usize = 2;
     const REST: Self = Friction::Stick;
+    const STAGE: Stage = Stage::Along;
 
     #[inline(always)]
     fn coefficients(model: &Model, _: usize) -> Coulomb {
         Coulomb { mu: model.p.mu, eps_v: model.eps_v, eps_f: model.eps_f }
     }
     #[inline(always)]
-    fn local(motion: &Motion, element: usize) -> f64 {
-        motion.slip[element]
+    fn relation(model: &Model, y: &Coordinates) -> [f64; LAYERS] {
+        let mut slip = [0.0; LAYERS];
+        let mut lower = below_rate(model, y, 0);
+        for (c, v) in slip.iter_mut().enumerate() {
+            *v = y[xd_layer(c)] - lower;
+            lower = y[xd_layer(c)];
+        }
+        slip
     }
     #[inline(always)]
-    fn reaction(reactions: &Reactions, element: usize) -> Traction {
-        Traction { t: reactions.traction[element], normal: reactions.normal[element] }
+    fn local(slip: &[f64; LAYERS], element: usize) -> f64 {
+        slip[element]
+    }
+    #[inline(always)]
+    fn reaction(_: &[f64; LAYERS], solved: &Solved, c: usize) -> Traction {
+        Traction { t: solved.traction[c], normal: solved.normal_at(c) }
+    }
+
+    #[inline(always)]
+    fn enter(model: &Model, slip: &[f64; LAYERS], modes: Option<&[Self]>, at: &mut Assembly) {
+        for c in 0..LAYERS {
+            match Self::force(mode_of(modes, c), &Self::coefficients(model, c), &slip[c]) {
+                Some(per_load) => at.interfaces.free[c] = at.normal[c] * per_load,
+                None => at.interfaces.held[c] = true,
+            }
+        }
+    }
+    /// What the friction dissipates: each traction against its slip.
+    #[inline(always)]
+    fn finish(_: &Model, slip: &[f64; LAYERS], _: Option<&[Self]>, solved: &Solved, _: &mut Forces) -> f64 {
+        let mut friction_loss = 0.0;
+        for c in 0..LAYERS {
+            friction_loss -= solved.traction[c] * slip[c];
+        }
+        friction_loss
     }
 
     fn code(self) -> u8 {
@@ -144,14 +189,23 @@ impl Law for Friction {
     }
 
     /// Gives the layers above the interface the rate along the riddle of what is below them.
-    fn hold(model: &Model, y: &mut State, modes: &Modes, c: usize) {
-        let below = if c == 0 { y[X + RATE] - model.p.w * y[ALPHA + RATE] } else { y[xd_layer(c - 1)] };
-        let delta = below - y[xd_layer(c)];
+    fn hold(model: &Model, y: &mut Coordinates, modes: &[Self], c: usize) {
+        let delta = below_rate(model, y, c) - y[xd_layer(c)];
         for i in c..LAYERS {
-            if i > c && modes.friction[i] != Friction::Stick {
+            if i > c && modes[i] != Friction::Stick {
                 break;
             }
             y[xd_layer(i)] += delta;
+        }
+    }
+
+    /// The layers sticking to the sieve take its rate change along the riddle.
+    fn carry(model: &Model, y: &mut Coordinates, modes: &[Self], dqd: &Vector4<f64>) {
+        for c in 0..LAYERS {
+            if modes[c] != Friction::Stick {
+                break;
+            }
+            y[xd_layer(c)] += dqd[0] - model.p.w * dqd[2];
         }
     }
 }

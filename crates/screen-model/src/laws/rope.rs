@@ -1,18 +1,14 @@
-//! The rope spring's tension with hysteresis (eq. 6), its modes, their switching functions,
-//! their transitions, and the constraint of a held rope: its rows in the body's system and its
-//! hold.
+//! The rope spring's tension with hysteresis (eq. 6): its relation (each rope's elongation,
+//! eq. 7–11, and the generalized force of its tension on the body), its modes, their switching
+//! functions, their transitions, and the constraint of a held rope: a row of the body's system.
 
-use nalgebra::{Matrix2, Matrix4, Matrix6, Vector2, Vector4, Vector6};
-
-use super::Friction;
-use super::{bearing, sgn, Bearing, Contact, Law};
-use crate::body::mass_matrix;
+use super::{mode_of, sgn, Law};
+use crate::assembly::{Assembly, Forces, Solved, Stage};
+use crate::body::{Held, Row};
 use crate::laws::contact::EPS_GAP;
+use crate::layout::{Coordinates, ALPHA, RATE, X, Y};
 use crate::model::Model;
-use crate::modes::{contact, Modes};
-use crate::rhs::{Motion, Reactions};
 use crate::ropes::{self, RopeKinematics};
-use crate::state::{xd_layer, yd_elem, State, ALPHA, COLUMNS, LAYERS, PHI, RATE, X, Y};
 
 /// Branch of a rope's hysteresis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -116,15 +112,29 @@ pub struct Stretch {
     pub fd: f64,
 }
 
+impl RopeMode {
+    /// The ropes' tensions under `modes` or the literal law; a held rope's is its row's
+    /// multiplier, `held(i)` (`0.0` before the body's system is solved).
+    #[inline(always)]
+    fn tensions(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, held: impl Fn(usize) -> f64) -> [f64; 2] {
+        let k = Self::coefficients(model, 0);
+        std::array::from_fn(|i| Self::force(mode_of(modes, i), &k, &Self::local(rk, i)).unwrap_or_else(|| held(i)))
+    }
+}
+
 /// Functions 0 and 1 end the branch, function 2 ends taut or slack. The ropes' holds are
-/// coupled through the body: both are made at once.
+/// coupled through the body: both are made at once, by the body's projection on their rows.
 impl Law for RopeMode {
     type Coefficients = Hysteresis;
+    type Relation = RopeKinematics;
     type Local = Stretch;
     /// The held rope's tension.
     type Reaction = f64;
     const FUNCTIONS: usize = 3;
     const REST: Self = RopeMode { branch: Rope::Held, taut: true };
+    /// The balance is sought on the ropes' loading branch; at rest they then hold still.
+    const BALANCE: Self = RopeMode { branch: Rope::Loading, taut: true };
+    const STAGE: Stage = Stage::Body;
     const HOLDS_EACH: bool = false;
 
     #[inline(always)]
@@ -133,12 +143,40 @@ impl Law for RopeMode {
         Hysteresis { k: p.k, psi: p.psi, s0: model.s0, eps_v: model.eps_v, eps_rope: model.eps_rope }
     }
     #[inline(always)]
-    fn local(motion: &Motion, i: usize) -> Stretch {
-        Stretch { f: motion.ropes.f[i], fd: motion.ropes.fd[i] }
+    fn relation(model: &Model, y: &Coordinates) -> RopeKinematics {
+        let q = [y[X], y[Y], y[ALPHA]];
+        let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
+        ropes::kinematics(model, q, qd)
     }
     #[inline(always)]
-    fn reaction(reactions: &Reactions, i: usize) -> f64 {
-        reactions.tension[i]
+    fn local(rk: &RopeKinematics, i: usize) -> Stretch {
+        Stretch { f: rk.f[i], fd: rk.fd[i] }
+    }
+    #[inline(always)]
+    fn reaction(_: &RopeKinematics, solved: &Solved, i: usize) -> f64 {
+        solved.multipliers[i]
+    }
+
+    /// The tensions' generalized force on `(x, y, alpha)` (eq. 9); a held rope's is its row's.
+    #[inline(always)]
+    fn enter(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, at: &mut Assembly) {
+        let force = ropes::generalized_force(model, Self::tensions(model, rk, modes, |_| 0.0), rk.delta);
+        for k in 0..3 {
+            at.b[k] += force[k];
+        }
+    }
+    /// What the hysteresis dissipates: each tension less its spring's, times the elongation rate.
+    #[inline(always)]
+    fn finish(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, solved: &Solved, forces: &mut Forces) -> f64 {
+        let s = Self::tensions(model, rk, modes, |i| solved.multipliers[i]);
+        forces.s = s;
+        let k = Self::coefficients(model, 0);
+        let spring = |i: usize| Self::spring(mode_of(modes, i), &k, &Self::local(rk, i));
+        (0..2).filter_map(|i| spring(i).map(|spring| (s[i] - spring) * rk.fd[i])).sum()
+    }
+    /// `½·k·(s0 + f)²` of each taut rope.
+    fn stored(model: &Model, rk: &RopeKinematics) -> f64 {
+        rk.f.iter().map(|&f| ropes::potential(model, f)).sum()
     }
 
     fn code(self) -> u8 {
@@ -204,103 +242,16 @@ impl Law for RopeMode {
         RopeMode { branch: self.branch.from_rates(at.fd, k.eps_v), taut: k.s0 + at.f > 0.0 }
     }
 
-    /// Sets the elongation rates of the held ropes to exactly zero by the smallest change of the
-    /// body's kinetic energy, `qd += A⁻¹·N·s`; the feed standing on the sieve goes along, and the
-    /// vibrator of a held bearing.
-    fn hold(m: &Model, y: &mut State, modes: &Modes, _: usize) {
-        let q = [y[X], y[Y], y[ALPHA]];
-        let qd = [y[X + RATE], y[Y + RATE], y[ALPHA + RATE]];
-        let rk = ropes::kinematics(m, q, qd);
-        // A held bearing takes the vibrator along: its relative speed stays zero.
-        let held_bearing = modes.bearing[0] == Bearing::Held;
-        let mut a = mass_matrix(m, y[PHI].sin_cos());
-        if held_bearing {
-            bearing::hold_vibrator(&mut a, &mut Vector4::zeros());
-        }
-        let Some(a_inv) = a.try_inverse() else { return };
-        let held = modes.rope.map(|r| r.held());
-        // The held ropes' directions; a rope not held gets a unit row that leaves it alone.
-        let mut n = [Vector4::zeros(); 2];
-        let mut gram = Matrix2::identity();
-        let mut fd = Vector2::zeros();
-        for i in 0..2 {
-            if held[i] {
-                n[i] = Vector4::from(ropes::direction(m, i, rk.delta[i]));
-                fd[i] = rk.fd[i];
+    /// A held taut rope holds its elongation's acceleration at zero, `n_i·qdd = l_i·delta_i'²`,
+    /// and its rate, `fd_i = −n_i·qd`; a slack one holds nothing.
+    fn constrain(model: &Model, rk: &RopeKinematics, modes: &[Self], held: &mut Held) {
+        for (i, mode) in modes.iter().enumerate() {
+            if mode.held() && mode.taut {
+                let n = ropes::direction(model, i, rk.delta[i]);
+                held.rows[i] = Some(Row { n, curvature: rk.curvature[i], rate: rk.fd[i] });
             }
         }
-        for r in 0..2 {
-            for c in 0..2 {
-                if held[r] && held[c] {
-                    gram[(r, c)] = n[r].dot(&(a_inv * n[c]));
-                }
-            }
-        }
-        let Some(s) = gram.lu().solve(&fd) else { return };
-        let mut dqd = a_inv * (n[0] * s[0] + n[1] * s[1]);
-        if held_bearing {
-            dqd[3] = dqd[2];
-        }
-        for k in 0..4 {
-            y[k + RATE] += dqd[k];
-        }
-        carry_along(m, y, modes, &dqd);
     }
-}
-
-/// The feed standing on the sieve takes the body's rate change `dqd`.
-fn carry_along(m: &Model, y: &mut State, modes: &Modes, dqd: &Vector4<f64>) {
-    for j in 0..COLUMNS {
-        for c in 0..LAYERS {
-            if modes.contact[contact(j, c)] != Contact::Stuck {
-                break;
-            }
-            y[yd_elem(c, j)] += dqd[1] + m.lever[j] * dqd[2];
-        }
-    }
-    for c in 0..LAYERS {
-        if modes.friction[c] != Friction::Stick {
-            break;
-        }
-        y[xd_layer(c)] += dqd[0] - m.p.w * dqd[2];
-    }
-}
-
-/// Solves `A·qdd = b + Σ S_i·n_i` with `n_i·qdd = l_i·delta_i'²` (the elongation's
-/// acceleration zero) for the held ropes, whose tensions `S_i` it writes into `s`: the rows a
-/// held rope adds to the body's system.
-pub(crate) fn solve_with_held_ropes(
-    model: &Model,
-    a: &Matrix4<f64>,
-    b: &Vector4<f64>,
-    rk: &RopeKinematics,
-    held: [bool; 2],
-    s: &mut [f64; 2],
-) -> Vector4<f64> {
-    let mut big = Matrix6::zeros();
-    let mut rhs = Vector6::zeros();
-    big.fixed_view_mut::<4, 4>(0, 0).copy_from(a);
-    rhs.fixed_rows_mut::<4>(0).copy_from(b);
-    for i in 0..2 {
-        let row = 4 + i;
-        if !held[i] {
-            big[(row, row)] = 1.0;
-            continue;
-        }
-        let n = ropes::direction(model, i, rk.delta[i]);
-        for k in 0..4 {
-            big[(k, row)] = -n[k];
-            big[(row, k)] = n[k];
-        }
-        rhs[row] = rk.curvature[i];
-    }
-    let z = big.lu().solve(&rhs).unwrap_or_else(|| Vector6::repeat(f64::NAN));
-    for i in 0..2 {
-        if held[i] {
-            s[i] = z[4 + i];
-        }
-    }
-    z.fixed_rows::<4>(0).into_owned()
 }
 
 #[cfg(test)]
