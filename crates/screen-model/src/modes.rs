@@ -217,6 +217,7 @@ machine_laws! {
     friction: Friction = LAYERS;
     rope: RopeMode = 2;
     bearing: Bearing = 1;
+    #[cfg(feature = "damper")] damper: crate::laws::damper::Damper = 1;
 }
 
 pub use crate::laws::contact;

@@ -31,6 +31,8 @@ use crate::model::Model;
 
 pub mod bearing;
 pub mod contact;
+#[cfg(feature = "damper")]
+pub mod damper;
 pub mod friction;
 pub mod rope;
 
