@@ -7,7 +7,10 @@
 - the README's layout names every crate under crates/ and every top-level folder;
 - no Python function (python/, scripts/, tests/python/) and no `macro_rules!` body of the Rust
   sources is longer than MAX_LINES lines of code (blank and comment-only lines not counted, as
-  clippy's `too_many_lines` counts a Rust function, which it checks at the same bound).
+  clippy's `too_many_lines` counts a Rust function, which it checks at the same bound);
+- no circle among the modules of a Rust crate: the modules under its `src/` (a folder with its
+  submodules is one) and what each takes from the others by `crate::` paths in its code (not its
+  comments), a name the crate's root re-exports counted as taken from the module it comes from.
 
 It prints the problems found and exits 1 if there are any.
 """
@@ -146,19 +149,82 @@ def long_functions(files):
     ]
 
 
+CRATE_PATH = re.compile(r"\bcrate::(\w+)")
+ROOT_REEXPORT = re.compile(r"^pub use (\w+)::(?:\{([^}]*)\}|(\w+));", re.M)
+
+
+def module_graph(src, files):
+    """What each top-level module of the crate at `src` takes from the others by `crate::` paths."""
+    root = (ROOT / src / "lib.rs").read_text() if (ROOT / src / "lib.rs").exists() else ""
+    reexported = {}
+    for match in ROOT_REEXPORT.finditer(root):
+        for name in (match.group(2) or match.group(3)).split(","):
+            reexported[name.strip()] = match.group(1)
+    graph = {}
+    for path in files:
+        parts = Path(path).relative_to(src).parts
+        if len(parts) == 1 and parts[0] in ("lib.rs", "main.rs"):
+            continue
+        module = Path(parts[0]).stem
+        code = "\n".join(line.split("//")[0] for line in (ROOT / path).read_text().splitlines())
+        for name in CRATE_PATH.findall(code):
+            taken = reexported.get(name, name)
+            if taken != module:
+                graph.setdefault(module, set()).add(taken)
+    return graph
+
+
+def circles_in(graph):
+    """The strongly connected sets of more than one module (Tarjan's algorithm)."""
+    index, low, stack, found = {}, {}, [], []
+
+    def visit(node):
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        for taken in graph.get(node, ()):
+            if taken not in index:
+                visit(taken)
+                low[node] = min(low[node], low[taken])
+            elif taken in stack:
+                low[node] = min(low[node], index[taken])
+        if low[node] == index[node]:
+            circle = []
+            while not circle or circle[-1] != node:
+                circle.append(stack.pop())
+            if len(circle) > 1:
+                found.append(sorted(circle))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return found
+
+
+def module_circles(files):
+    sources = sorted({f[: f.index("/src/") + 4] for f in files if "/src/" in f and f.endswith(".rs")})
+    sources += ["src"] if any(f.startswith("src/") and f.endswith(".rs") for f in files) else []
+    problems = []
+    for src in sources:
+        rust = [f for f in files if f.startswith(src + "/") and f.endswith(".rs")]
+        for circle in circles_in(module_graph(src, rust)):
+            problems.append(f"{src}: the modules {', '.join(circle)} take from each other in a circle")
+    return problems
+
+
 def main():
     argparse.ArgumentParser(
         prog=sys.argv[0], description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
     ).parse_args()
     files = git_files()
     problems = tracked_build_output(files) + long_functions(files) + dependencies_on_fmus() + layout_gaps(files)
+    problems += module_circles(files)
     for problem in problems:
         print(problem, file=sys.stderr)
     if problems:
         sys.exit(1)
     print(
         "repository: no tracked build output, no dependency on an FMU crate, every folder in the README's layout, "
-        f"no Python function or macro over {MAX_LINES} lines"
+        f"no Python function or macro over {MAX_LINES} lines, no circle among a crate's modules"
     )
 
 
