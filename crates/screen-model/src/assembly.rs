@@ -47,14 +47,16 @@ pub struct Assembly {
     pub held: Held,
 }
 
-impl Default for Assembly {
-    fn default() -> Self {
+impl Assembly {
+    /// The assembly begun with the body's system `a·qdd = b` before the laws' loads.
+    #[inline(always)]
+    pub fn new(a: Matrix4<f64>, b: Vector4<f64>) -> Self {
         Assembly {
             columns: [Joints { held: [false; LAYERS], free: [0.0; LAYERS] }; COLUMNS],
             normal: [Lin::ZERO; LAYERS],
             interfaces: Joints { held: [false; LAYERS], free: [Lin::ZERO; LAYERS] },
-            a: Matrix4::zeros(),
-            b: Vector4::zeros(),
+            a,
+            b,
             held: Held::default(),
         }
     }
@@ -62,13 +64,13 @@ impl Default for Assembly {
 
 /// What the evaluation solved, for the laws to read their forces from.
 #[derive(Clone, Copy, Debug)]
-pub struct Solved {
+pub struct Solved<'a> {
     /// `(xdd, ydd, alphadd, phidd)`.
     pub qdd: Vector4<f64>,
     /// The force at each level of each column on the element above it, `[column][level]`, N.
     pub normal_force: [[f64; LAYERS]; COLUMNS],
     /// The normal load of each interface, affine in the accelerations.
-    pub normal: [Lin; LAYERS],
+    pub normal: &'a [Lin; LAYERS],
     /// The traction of each interface on the layer above it, N.
     pub traction: [f64; LAYERS],
     /// The multipliers of the body's held rows ([`Held::rows`]): their forces.
@@ -77,7 +79,7 @@ pub struct Solved {
     pub tie_moment: f64,
 }
 
-impl Solved {
+impl Solved<'_> {
     /// The normal load of interface `c`, N.
     #[inline(always)]
     pub fn normal_at(&self, c: usize) -> f64 {

@@ -167,7 +167,7 @@ macro_rules! machine_loops {
 
         impl Motion {
             /// What each law reads of the coordinates `y`.
-            #[inline(always)]
+            #[inline]
             pub fn of(model: &Model, y: &Coordinates) -> Motion {
                 Motion { $($(#[cfg($on)])? $field: <$law as Law>::relation(model, y),)* }
             }

@@ -76,7 +76,7 @@ impl Motion {
 /// Fills the switching functions of the held modes: their reactions stay within their laws'
 /// bounds.
 fn switching_by_force(model: &Model, modes: &Modes, motion: &Motion, solved: &Solved, g: &mut [f64; NG]) {
-    struct ByForce<'a>(&'a Model, &'a Motion, &'a Modes, &'a Solved, &'a mut [f64; NG]);
+    struct ByForce<'a>(&'a Model, &'a Motion, &'a Modes, &'a Solved<'a>, &'a mut [f64; NG]);
     impl EachLaw for ByForce<'_> {
         #[inline(always)]
         fn law<L: Member>(&mut self) {
@@ -136,7 +136,7 @@ fn constrain(model: &Model, motion: &Motion, modes: &Modes, at: &mut Assembly) {
 /// Each law reads its forces back: what the outputs show of them, and its account's rate.
 #[inline(always)]
 fn finish(model: &Model, motion: &Motion, form: Form<'_>, solved: &Solved, dy: &mut State) -> Forces {
-    struct Finish<'a, 'f>(&'a Model, &'a Motion, Form<'f>, &'a Solved, &'a mut State, Forces);
+    struct Finish<'a, 'f>(&'a Model, &'a Motion, Form<'f>, &'a Solved<'a>, &'a mut State, Forces);
     impl EachLaw for Finish<'_, '_> {
         #[inline(always)]
         fn law<L: Member>(&mut self) {
@@ -153,10 +153,12 @@ fn finish(model: &Model, motion: &Motion, form: Form<'_>, solved: &Solved, dy: &
 /// `g` of the modes (positive while a mode holds; with the literal form, `g` is left as it is).
 pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut State, g: &mut [f64; NG]) -> Forces {
     let motion = Motion::of(model, coordinates(y));
-    let mut at = Assembly::default();
-    let columns = solve_columns(model, &motion, form, &mut at);
+    let trig = y[PHI].sin_cos();
+    let mut at = Assembly::new(mass_matrix(model, trig), b_before_laws(model, trig, y[PHI + RATE], load.m));
+    let mut columns = [Column::default(); COLUMNS];
+    solve_columns(model, &motion, form, &mut at, &mut columns);
     let layers = solve_layers(model, &motion, form, &columns, &mut at);
-    body_system(model, y, &motion, form, load, &columns, &layers, &mut at);
+    body_system(model, trig, &motion, form, load, &columns, &layers, &mut at);
     if let Form::Modal(modes) = form {
         constrain(model, &motion, modes, &mut at);
     }
@@ -169,7 +171,7 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
     }
     let normal_force = column_motion(model, y, &qdd, &columns, dy);
     let traction = layer_motion(y, &qdd, &layers, dy);
-    let solved = Solved { qdd, normal_force, normal: at.normal, traction, multipliers, tie_moment };
+    let solved = Solved { qdd, normal_force, normal: &at.normal, traction, multipliers, tie_moment };
     dy[W_DRIVE] = load.m * y[PHI + RATE];
     let forces = finish(model, &motion, form, &solved, dy);
 
@@ -184,14 +186,12 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
 /// The feed normal to the riddle (eq. 12–16, 18): each column's forces, solved from what the
 /// laws acting on it entered.
 #[inline(always)]
-fn solve_columns(model: &Model, motion: &Motion, form: Form<'_>, at: &mut Assembly) -> [Column; COLUMNS] {
+fn solve_columns(model: &Model, motion: &Motion, form: Form<'_>, at: &mut Assembly, columns: &mut [Column; COLUMNS]) {
     enter(model, motion, form, Stage::Normal, at);
     let g_normal = model.p.g * model.cos_beta;
-    let mut columns = [Column::default(); COLUMNS];
     for j in 0..COLUMNS {
         columns[j].solve(&at.columns[j].held, &at.columns[j].free, &model.elements[j], g_normal);
     }
-    columns
 }
 
 /// The feed along the riddle (eq. 17, 19): the normal load of each interface, affine in
@@ -218,13 +218,14 @@ fn solve_layers(
     Layers::solve(&at.interfaces.held, &at.interfaces.free, sieve_along, &model.layers, p.g * model.sin_beta)
 }
 
-/// The body's 4 × 4 system `a·qdd = b` (eq. 2a–2f) with the laws' loads and the feed's: the
-/// body feels `−F0_j` at the sieve point under column j and `−T0` along the sieve.
+/// The body's 4 × 4 system `a·qdd = b` (eq. 2a–2f), begun with the body's and the vibrator's
+/// own terms, completed with the laws' loads and the feed's: the body feels `−F0_j` at the
+/// sieve point under column j and `−T0` along the sieve.
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn body_system(
     model: &Model,
-    y: &State,
+    trig: (f64, f64),
     motion: &Motion,
     form: Form<'_>,
     load: &Load,
@@ -232,9 +233,6 @@ fn body_system(
     layers: &Layers,
     at: &mut Assembly,
 ) {
-    let trig = y[PHI].sin_cos();
-    at.a = mass_matrix(model, trig);
-    at.b = b_before_laws(model, trig, y[PHI + RATE], load.m);
     enter(model, motion, form, Stage::Body, at);
     finish_b(model, trig, load.q_x, load.q_y, &mut at.b);
     let (a, b) = (&mut at.a, &mut at.b);
