@@ -33,6 +33,8 @@ pub trait Member: Law {
     fn of_mut(modes: &mut Modes) -> &mut [Self];
     /// What the law reads of the motion.
     fn relation_of(motion: &Motion) -> &Self::Relation;
+    /// What the law entered.
+    fn entered_of(entered: &mut Entered) -> &mut Self::Entered;
 
     /// The switching functions of `element`.
     #[inline(always)]
@@ -93,6 +95,12 @@ macro_rules! machine_types {
             $($(#[cfg($on)])? pub $field: <$law as Law>::Relation,)*
         }
 
+        /// What each law entered at its stage, read back when it finishes.
+        #[derive(Clone, Copy, Debug, Default)]
+        pub struct Entered {
+            $($(#[cfg($on)])? pub $field: <$law as Law>::Entered,)*
+        }
+
         /// What each law has dissipated, J: its energy account.
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
         pub struct Losses {
@@ -146,6 +154,10 @@ macro_rules! machine_places {
             #[inline(always)]
             fn relation_of(motion: &Motion) -> &Self::Relation {
                 &motion.$field
+            }
+            #[inline(always)]
+            fn entered_of(entered: &mut Entered) -> &mut Self::Entered {
+                &mut entered.$field
             }
         })*
 

@@ -16,7 +16,7 @@ use crate::body::{b_before_laws, finish_b, mass_matrix, solve_held};
 use crate::feed::{Column, Layers, Lin};
 use crate::model::Model;
 pub use crate::modes::Motion;
-use crate::modes::{each_law, each_law_from_last, EachLaw, Member, Modes, NG};
+use crate::modes::{each_law, each_law_from_last, EachLaw, Entered, Member, Modes, NG};
 use crate::settings::LawForm;
 use crate::state::*;
 
@@ -98,21 +98,31 @@ fn switching_by_force(model: &Model, modes: &Modes, motion: &Motion, solved: &So
     each_law(&mut ByForce(model, motion, modes, solved, g));
 }
 
+/// What the evaluation's stages share: the model, what the laws read, the form of the laws,
+/// and what they entered.
+struct Stages<'a, 'f> {
+    model: &'a Model,
+    motion: &'a Motion,
+    form: Form<'f>,
+    entered: Entered,
+}
+
 /// Has every law acting at `stage` enter its forces, in the list's order or, for the body's
 /// loads, from the last law to the first.
 #[inline(always)]
-fn enter(model: &Model, motion: &Motion, form: Form<'_>, stage: Stage, at: &mut Assembly) {
-    struct Enter<'a, 'f>(&'a Model, &'a Motion, Form<'f>, Stage, &'a mut Assembly);
-    impl EachLaw for Enter<'_, '_> {
+fn enter(stages: &mut Stages<'_, '_>, stage: Stage, at: &mut Assembly) {
+    struct Enter<'a, 'b, 'f>(&'a mut Stages<'b, 'f>, Stage, &'a mut Assembly);
+    impl EachLaw for Enter<'_, '_, '_> {
         #[inline(always)]
         fn law<L: Member>(&mut self) {
-            let Self(model, motion, form, stage, at) = self;
+            let Self(stages, stage, at) = self;
             if L::STAGE == *stage {
-                L::enter(model, L::relation_of(motion), form.modes::<L>(), at);
+                let entered = L::enter(stages.model, L::relation_of(stages.motion), stages.form.modes::<L>(), at);
+                *L::entered_of(&mut stages.entered) = entered;
             }
         }
     }
-    let mut each = Enter(model, motion, form, stage, at);
+    let mut each = Enter(stages, stage, at);
     match stage {
         Stage::Body => each_law_from_last(&mut each),
         _ => each_law(&mut each),
@@ -135,18 +145,20 @@ fn constrain(model: &Model, motion: &Motion, modes: &Modes, at: &mut Assembly) {
 
 /// Each law reads its forces back: what the outputs show of them, and its account's rate.
 #[inline(always)]
-fn finish(model: &Model, motion: &Motion, form: Form<'_>, solved: &Solved, dy: &mut State) -> Forces {
-    struct Finish<'a, 'f>(&'a Model, &'a Motion, Form<'f>, &'a Solved<'a>, &'a mut State, Forces);
-    impl EachLaw for Finish<'_, '_> {
+fn finish(stages: &mut Stages<'_, '_>, solved: &Solved, dy: &mut State) -> Forces {
+    struct Finish<'a, 'b, 'f>(&'a mut Stages<'b, 'f>, &'a Solved<'a>, &'a mut State, Forces);
+    impl EachLaw for Finish<'_, '_, '_> {
         #[inline(always)]
         fn law<L: Member>(&mut self) {
-            let Self(model, motion, form, solved, dy, forces) = self;
-            dy[L::ACCOUNT] = L::finish(model, L::relation_of(motion), form.modes::<L>(), solved, forces);
+            let Self(stages, solved, dy, forces) = self;
+            let (relation, modes) = (L::relation_of(stages.motion), stages.form.modes::<L>());
+            let entered = *L::entered_of(&mut stages.entered);
+            dy[L::ACCOUNT] = L::finish(stages.model, relation, modes, &entered, solved, forces);
         }
     }
-    let mut each = Finish(model, motion, form, solved, dy, Forces { qdd: solved.qdd, ..Forces::default() });
+    let mut each = Finish(stages, solved, dy, Forces { qdd: solved.qdd, ..Forces::default() });
     each_law(&mut each);
-    each.5
+    each.3
 }
 
 /// Evaluates `dy = f(y)` under the given form of the laws and fills the switching functions
@@ -155,10 +167,11 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
     let motion = Motion::of(model, coordinates(y));
     let trig = y[PHI].sin_cos();
     let mut at = Assembly::new(mass_matrix(model, trig), b_before_laws(model, trig, y[PHI + RATE], load.m));
+    let mut stages = Stages { model, motion: &motion, form, entered: Entered::default() };
     let mut columns = [Column::default(); COLUMNS];
-    solve_columns(model, &motion, form, &mut at, &mut columns);
-    let layers = solve_layers(model, &motion, form, &columns, &mut at);
-    body_system(model, trig, &motion, form, load, &columns, &layers, &mut at);
+    solve_columns(&mut stages, &mut at, &mut columns);
+    let layers = solve_layers(&mut stages, &columns, &mut at);
+    body_system(&mut stages, trig, load, &columns, &layers, &mut at);
     if let Form::Modal(modes) = form {
         constrain(model, &motion, modes, &mut at);
     }
@@ -173,7 +186,7 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
     let traction = layer_motion(y, &qdd, &layers, dy);
     let solved = Solved { qdd, normal_force, normal: &at.normal, traction, multipliers, tie_moment };
     dy[W_DRIVE] = load.m * y[PHI + RATE];
-    let forces = finish(model, &motion, form, &solved, dy);
+    let forces = finish(&mut stages, &solved, dy);
 
     if let Form::Modal(modes) = form {
         if motion.switching(model, modes, g) {
@@ -186,8 +199,9 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
 /// The feed normal to the riddle (eq. 12–16, 18): each column's forces, solved from what the
 /// laws acting on it entered.
 #[inline(always)]
-fn solve_columns(model: &Model, motion: &Motion, form: Form<'_>, at: &mut Assembly, columns: &mut [Column; COLUMNS]) {
-    enter(model, motion, form, Stage::Normal, at);
+fn solve_columns(stages: &mut Stages<'_, '_>, at: &mut Assembly, columns: &mut [Column; COLUMNS]) {
+    enter(stages, Stage::Normal, at);
+    let model = stages.model;
     let g_normal = model.p.g * model.cos_beta;
     for j in 0..COLUMNS {
         columns[j].solve(&at.columns[j].held, &at.columns[j].free, &model.elements[j], g_normal);
@@ -198,14 +212,8 @@ fn solve_columns(model: &Model, motion: &Motion, form: Form<'_>, at: &mut Assemb
 /// `(ydd, alphadd)` through the columns on the sieve, then the layers' tractions, solved from
 /// what the laws acting along the riddle entered.
 #[inline(always)]
-fn solve_layers(
-    model: &Model,
-    motion: &Motion,
-    form: Form<'_>,
-    columns: &[Column; COLUMNS],
-    at: &mut Assembly,
-) -> Layers {
-    let p = &model.p;
+fn solve_layers(stages: &mut Stages<'_, '_>, columns: &[Column; COLUMNS], at: &mut Assembly) -> Layers {
+    let (model, p) = (stages.model, &stages.model.p);
     for (c, n) in at.normal.iter_mut().enumerate() {
         for (col, lever) in columns.iter().zip(model.lever) {
             n.c += col.offset[c];
@@ -213,7 +221,7 @@ fn solve_layers(
             n.alpha += col.slope[c] * lever;
         }
     }
-    enter(model, motion, form, Stage::Along, at);
+    enter(stages, Stage::Along, at);
     let sieve_along = Lin { x: 1.0, alpha: -p.w, ..Lin::ZERO };
     Layers::solve(&at.interfaces.held, &at.interfaces.free, sieve_along, &model.layers, p.g * model.sin_beta)
 }
@@ -221,19 +229,17 @@ fn solve_layers(
 /// The body's 4 × 4 system `a·qdd = b` (eq. 2a–2f), begun with the body's and the vibrator's
 /// own terms, completed with the laws' loads and the feed's: the body feels `−F0_j` at the
 /// sieve point under column j and `−T0` along the sieve.
-#[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn body_system(
-    model: &Model,
+    stages: &mut Stages<'_, '_>,
     trig: (f64, f64),
-    motion: &Motion,
-    form: Form<'_>,
     load: &Load,
     columns: &[Column; COLUMNS],
     layers: &Layers,
     at: &mut Assembly,
 ) {
-    enter(model, motion, form, Stage::Body, at);
+    enter(stages, Stage::Body, at);
+    let model = stages.model;
     finish_b(model, trig, load.q_x, load.q_y, &mut at.b);
     let (a, b) = (&mut at.a, &mut at.b);
     for (col, lever) in columns.iter().zip(model.lever) {

@@ -99,20 +99,13 @@ impl Resistance {
     }
 }
 
-impl Bearing {
-    /// The moment `M_o` under `modes` or the literal law; a held bearing's is the tie's,
-    /// `held` (`0.0` before the body's system is solved).
-    #[inline(always)]
-    fn moment(model: &Model, at: &Turning, modes: Option<&[Self]>, held: f64) -> f64 {
-        Self::force(mode_of(modes, 0), &Self::coefficients(model, 0), at).unwrap_or(held)
-    }
-}
-
 /// The moment acts on the body with `+` and on the vibrator with `−`.
 impl Law for Bearing {
     type Coefficients = Resistance;
     type Relation = Turning;
     type Local = Turning;
+    /// The moment entered, a held bearing's `0.0`.
+    type Entered = f64;
     /// The held bearing's moment `M_o`.
     type Reaction = f64;
     const FUNCTIONS: usize = 2;
@@ -138,15 +131,16 @@ impl Law for Bearing {
     }
 
     #[inline(always)]
-    fn enter(model: &Model, at: &Turning, modes: Option<&[Self]>, to: &mut Assembly) {
-        let m_o = Self::moment(model, at, modes, 0.0);
+    fn enter(model: &Model, at: &Turning, modes: Option<&[Self]>, to: &mut Assembly) -> f64 {
+        let m_o = Self::force(mode_of(modes, 0), &Self::coefficients(model, 0), at).unwrap_or(0.0);
         to.b[2] += m_o;
         to.b[3] -= m_o;
+        m_o
     }
     /// What the bearing dissipates: its moment times the relative speed.
     #[inline(always)]
-    fn finish(model: &Model, at: &Turning, modes: Option<&[Self]>, solved: &Solved, forces: &mut Forces) -> f64 {
-        let m_o = Self::moment(model, at, modes, solved.tie_moment);
+    fn finish(_: &Model, at: &Turning, modes: Option<&[Self]>, m_o: &f64, solved: &Solved, forces: &mut Forces) -> f64 {
+        let m_o = if modes.is_some_and(|m| m[0].held()) { solved.tie_moment } else { *m_o };
         forces.bearing_moment = m_o;
         m_o * at.rel
     }

@@ -145,6 +145,7 @@ impl Law for Contact {
     type Coefficients = Impact;
     type Relation = [Gap; CONTACTS];
     type Local = Gap;
+    type Entered = ();
     /// The contact's force on the element above it.
     type Reaction = f64;
     const FUNCTIONS: usize = 2;
@@ -197,6 +198,7 @@ impl Law for Contact {
         model: &Model,
         gaps: &[Gap; CONTACTS],
         modes: Option<&[Self]>,
+        _: &(),
         solved: &Solved,
         forces: &mut Forces,
     ) -> f64 {

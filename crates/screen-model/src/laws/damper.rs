@@ -33,6 +33,7 @@ impl Law for Damper {
     /// `ẏ`: the body's rate normal to the riddle.
     type Relation = f64;
     type Local = f64;
+    type Entered = ();
     type Reaction = ();
     const FUNCTIONS: usize = 0;
     const REST: Self = Damper;
@@ -52,7 +53,7 @@ impl Law for Damper {
     fn enter(model: &Model, yd: &f64, _: Option<&[Self]>, at: &mut Assembly) {
         at.b[1] += Self::literal(&Self::coefficients(model, 0), yd);
     }
-    fn finish(model: &Model, yd: &f64, _: Option<&[Self]>, _: &Solved, _: &mut Forces) -> f64 {
+    fn finish(model: &Model, yd: &f64, _: Option<&[Self]>, _: &(), _: &Solved, _: &mut Forces) -> f64 {
         Self::coefficients(model, 0) * yd * yd
     }
 

@@ -103,6 +103,7 @@ impl Law for Friction {
     /// The slip velocity of each layer against what is below it.
     type Relation = [f64; LAYERS];
     type Local = f64;
+    type Entered = ();
     type Reaction = Traction;
     const FUNCTIONS: usize = 2;
     const REST: Self = Friction::Stick;
@@ -142,7 +143,7 @@ impl Law for Friction {
     }
     /// What the friction dissipates: each traction against its slip.
     #[inline(always)]
-    fn finish(_: &Model, slip: &[f64; LAYERS], _: Option<&[Self]>, solved: &Solved, _: &mut Forces) -> f64 {
+    fn finish(_: &Model, slip: &[f64; LAYERS], _: Option<&[Self]>, _: &(), solved: &Solved, _: &mut Forces) -> f64 {
         let mut friction_loss = 0.0;
         for c in 0..LAYERS {
             friction_loss -= solved.traction[c] * slip[c];

@@ -53,6 +53,9 @@ pub trait Law: Copy + PartialEq + Debug + 'static {
     type Relation: Copy + Debug;
     /// What it reads at one element: a penetration and its rate, a slip velocity…
     type Local: Copy;
+    /// What it enters at its stage that it reads back when it finishes (its forces on the
+    /// body, where the solve does not give them back).
+    type Entered: Copy + Debug + Default;
     /// What the constraint of a held mode gives, which the law's bounds limit.
     type Reaction: Copy;
 
@@ -72,13 +75,14 @@ pub trait Law: Copy + PartialEq + Debug + 'static {
 
     /// Enters the law's forces where they act, under the elements' `modes` (`None`: the
     /// literal law); a held mode's force is left to its constraint.
-    fn enter(model: &Model, relation: &Self::Relation, modes: Option<&[Self]>, at: &mut Assembly);
+    fn enter(model: &Model, relation: &Self::Relation, modes: Option<&[Self]>, at: &mut Assembly) -> Self::Entered;
     /// Reads the law's forces back once the accelerations are known, reports what the outputs
     /// show of them, and returns the power it dissipates: its energy account's rate.
     fn finish(
         model: &Model,
         relation: &Self::Relation,
         modes: Option<&[Self]>,
+        entered: &Self::Entered,
         solved: &Solved,
         forces: &mut Forces,
     ) -> f64;

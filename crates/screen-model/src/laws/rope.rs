@@ -113,12 +113,9 @@ pub struct Stretch {
 }
 
 impl RopeMode {
-    /// The ropes' tensions under `modes` or the literal law; a held rope's is its row's
-    /// multiplier, `held(i)` (`0.0` before the body's system is solved).
-    #[inline(always)]
-    fn tensions(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, held: impl Fn(usize) -> f64) -> [f64; 2] {
-        let k = Self::coefficients(model, 0);
-        std::array::from_fn(|i| Self::force(mode_of(modes, i), &k, &Self::local(rk, i)).unwrap_or_else(|| held(i)))
+    /// A taut rope held: its tension is its row's multiplier.
+    fn holds(self) -> bool {
+        self.held() && self.taut
     }
 }
 
@@ -128,6 +125,8 @@ impl Law for RopeMode {
     type Coefficients = Hysteresis;
     type Relation = RopeKinematics;
     type Local = Stretch;
+    /// The tensions entered, a held rope's `0.0`.
+    type Entered = [f64; 2];
     /// The held rope's tension.
     type Reaction = f64;
     const FUNCTIONS: usize = 3;
@@ -159,16 +158,27 @@ impl Law for RopeMode {
 
     /// The tensions' generalized force on `(x, y, alpha)` (eq. 9); a held rope's is its row's.
     #[inline(always)]
-    fn enter(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, at: &mut Assembly) {
-        let force = ropes::generalized_force(model, Self::tensions(model, rk, modes, |_| 0.0), rk.delta);
+    fn enter(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, at: &mut Assembly) -> [f64; 2] {
+        let k = Self::coefficients(model, 0);
+        let s = std::array::from_fn(|i| Self::force(mode_of(modes, i), &k, &Self::local(rk, i)).unwrap_or(0.0));
+        let force = ropes::generalized_force(model, s, rk.delta);
         for k in 0..3 {
             at.b[k] += force[k];
         }
+        s
     }
     /// What the hysteresis dissipates: each tension less its spring's, times the elongation rate.
     #[inline(always)]
-    fn finish(model: &Model, rk: &RopeKinematics, modes: Option<&[Self]>, solved: &Solved, forces: &mut Forces) -> f64 {
-        let s = Self::tensions(model, rk, modes, |i| solved.multipliers[i]);
+    fn finish(
+        model: &Model,
+        rk: &RopeKinematics,
+        modes: Option<&[Self]>,
+        entered: &[f64; 2],
+        solved: &Solved,
+        forces: &mut Forces,
+    ) -> f64 {
+        let held = |i: usize| modes.is_some_and(|m| m[i].holds());
+        let s: [f64; 2] = std::array::from_fn(|i| if held(i) { solved.multipliers[i] } else { entered[i] });
         forces.s = s;
         let k = Self::coefficients(model, 0);
         let spring = |i: usize| Self::spring(mode_of(modes, i), &k, &Self::local(rk, i));
@@ -246,7 +256,7 @@ impl Law for RopeMode {
     /// and its rate, `fd_i = −n_i·qd`; a slack one holds nothing.
     fn constrain(model: &Model, rk: &RopeKinematics, modes: &[Self], held: &mut Held) {
         for (i, mode) in modes.iter().enumerate() {
-            if mode.held() && mode.taut {
+            if mode.holds() {
                 let n = ropes::direction(model, i, rk.delta[i]);
                 held.rows[i] = Some(Row { n, curvature: rk.curvature[i], rate: rk.fd[i] });
             }
