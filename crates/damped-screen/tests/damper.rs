@@ -24,7 +24,7 @@ fn damped_params() -> damped_screen::Params {
 /// every state but the damper's own account, the modes and the work counters, after every
 /// 10-ms step of a 2-s Kloss start-up from rest (the feed flying, landing and sticking,
 /// the ropes holding and the suspension's resonances passed). The damper adds one energy
-/// account and nothing to the modes.
+/// account; its field of the modes takes no space, bytes or key.
 #[test]
 fn a_damper_without_damping_leaves_the_machine_bit_for_bit() {
     Damper::set_coefficient(0.0);
@@ -34,6 +34,7 @@ fn a_damper_without_damping_leaves_the_machine_bit_for_bit() {
     assert_eq!(<Damper as Member>::ACCOUNT, screen_model::state::N);
     assert_eq!(damped_screen::modes::NG, screen_model::modes::NG);
     assert_eq!(damped_screen::modes::Modes::BYTES, screen_model::modes::Modes::BYTES);
+    assert_eq!(size_of::<damped_screen::modes::Modes>(), size_of::<screen_model::modes::Modes>());
     for step in 0..200 {
         plain.step_driven(0.01, |_, omega| kloss(omega)).unwrap();
         damped.step_driven(0.01, |_, omega| kloss(omega)).unwrap();

@@ -15,8 +15,8 @@ use crate::layout::{COLUMNS, LAYERS};
 pub enum Stage {
     /// On the feed's columns, normal to the riddle: the forces at each level of a column.
     Normal,
-    /// On the feed's layers, along the riddle: the tractions at each interface, per unit of
-    /// the normal load it carries.
+    /// On the feed's layers, along the riddle: the tractions at each interface, affine in the
+    /// accelerations through the normal load it carries.
     Along,
     /// On the body and the vibrator: generalized forces on `(x, y, alpha, phi)`.
     Body,
