@@ -12,7 +12,7 @@ use nalgebra::Vector4;
 
 pub use crate::assembly::Forces;
 use crate::assembly::{Assembly, Solved, Stage};
-use crate::body::{b_before_laws, finish_b, mass_matrix, solve_held};
+use crate::body::{b_before_laws, finish_b, mass_matrix, solve_held, Held};
 use crate::feed::{Column, Layers, Lin};
 use crate::model::Model;
 pub use crate::modes::Motion;
@@ -129,18 +129,19 @@ fn enter(stages: &mut Stages<'_, '_>, stage: Stage, at: &mut Assembly) {
     }
 }
 
-/// The constraints of the held modes on the body.
+/// The constraints the held modes put on the body, for its accelerations here and for its
+/// rates in a hold ([`crate::switching`]).
 #[inline(always)]
-fn constrain(model: &Model, motion: &Motion, modes: &Modes, at: &mut Assembly) {
-    struct Constrain<'a>(&'a Model, &'a Motion, &'a Modes, &'a mut Assembly);
+pub(crate) fn constrain(model: &Model, motion: &Motion, modes: &Modes, held: &mut Held) {
+    struct Constrain<'a>(&'a Model, &'a Motion, &'a Modes, &'a mut Held);
     impl EachLaw for Constrain<'_> {
         #[inline(always)]
         fn law<L: Member>(&mut self) {
-            let Self(model, motion, modes, at) = self;
-            L::constrain(model, L::relation_of(motion), L::of(modes), &mut at.held);
+            let Self(model, motion, modes, held) = self;
+            L::constrain(model, L::relation_of(motion), L::of(modes), held);
         }
     }
-    each_law(&mut Constrain(model, motion, modes, at));
+    each_law(&mut Constrain(model, motion, modes, held));
 }
 
 /// Each law reads its forces back: what the outputs show of them, and its account's rate.
@@ -173,7 +174,7 @@ pub fn evaluate(model: &Model, y: &State, form: Form<'_>, load: &Load, dy: &mut 
     let layers = solve_layers(&mut stages, &columns, &mut at);
     body_system(&mut stages, trig, load, &columns, &layers, &mut at);
     if let Form::Modal(modes) = form {
-        constrain(model, &motion, modes, &mut at);
+        constrain(model, &motion, modes, &mut at.held);
     }
     let mut multipliers = [0.0; crate::body::ROWS];
     let (qdd, tie_moment) = solve_held(at.a, at.b, &at.held, &mut multipliers);

@@ -8,7 +8,7 @@ use crate::body::{project_rates, Held};
 use crate::laws::MAX_FUNCTIONS;
 use crate::model::Model;
 use crate::modes::{each_law, EachLaw, Member, Modes, NG};
-use crate::rhs::{evaluate, Forces, Form, Motion};
+use crate::rhs::{constrain, evaluate, Forces, Form, Motion};
 use crate::state::*;
 
 /// Switches every mode whose switching function is not positive; true if any changed. A
@@ -55,21 +55,15 @@ pub fn switch_violated(m: &Model, y: &mut State, modes: &mut Modes, g: &[f64; NG
 /// Sets the rates that the held constraints on the body hold to exactly zero, by the smallest
 /// change of the body's kinetic energy; the elements that held modes join to the body go along.
 fn hold_through_body(m: &Model, y: &mut State, modes: &Modes) {
-    struct Constrain<'a>(&'a Model, &'a Motion, &'a Modes, Held);
-    impl EachLaw for Constrain<'_> {
-        fn law<L: Member>(&mut self) {
-            L::constrain(self.0, L::relation_of(self.1), L::of(self.2), &mut self.3);
-        }
-    }
     struct Carry<'a>(&'a Model, &'a mut Coordinates, &'a Modes, Vector4<f64>);
     impl EachLaw for Carry<'_> {
         fn law<L: Member>(&mut self) {
             L::carry(self.0, self.1, L::of(self.2), &self.3);
         }
     }
-    let mut constrain = Constrain(m, &Motion::of(m, coordinates(y)), modes, Held::default());
-    each_law(&mut constrain);
-    let Some(dqd) = project_rates(m, y[PHI], &constrain.3) else { return };
+    let mut held = Held::default();
+    constrain(m, &Motion::of(m, coordinates(y)), modes, &mut held);
+    let Some(dqd) = project_rates(m, y[PHI], &held) else { return };
     for k in 0..4 {
         y[k + RATE] += dqd[k];
     }
