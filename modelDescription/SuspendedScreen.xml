@@ -7,7 +7,7 @@
   modelName="SuspendedScreen"
   guid="@GUID@"
   description="Suspended vibrating screen with a layered feed: a riddle on two ropes with springs, driven by an unbalanced vibrator; four feed layers of four columns on the sieve with impact contacts and stick-slip friction"
-  version="0.5.0"
+  version="0.5.1"
   generationTool="suspended-screen build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">

@@ -16,7 +16,7 @@ const MAGIC: &[u8; 8] = b"FMI2STAT";
 /// checksum of its own. 3: the parameters, settings and inputs once, the snapshot only what a
 /// run changes (FMU version 0.4.0). 4: the modelIdentifier after the GUID, so that a state of
 /// another model (another feed layout of the screen) is refused naming it (0.5.0). 5: the
-/// screen's energy accounts in the order of its list of laws.
+/// screen's energy accounts in the order of its list of laws (0.5.1).
 pub const FORMAT_VERSION: u32 = 5;
 const CHECKSUM_LEN: usize = 16;
 

@@ -9,7 +9,7 @@
   modelName="InductionMotor"
   guid="@GUID@"
   description="Three-phase squirrel-cage induction motor driving a shaft of given speed: the static Kloss characteristic or the dq model with a single-cage or a double-cage rotor, under a supply program (direct-on-line or V/f ramp start, switch-off, DC-injection braking)"
-  version="0.5.0"
+  version="0.5.1"
   generationTool="induction-motor-fmu build.rs"
   variableNamingConvention="flat"
   numberOfEventIndicators="0">
